@@ -1,0 +1,34 @@
+"""Optional numba compilation for the scalar force kernels.
+
+Force-model kernels are written as plain functions of floats (``math`` only, no per-call
+allocation) so that they run as ordinary Python and compile unchanged with numba's nopython
+mode. ``njit`` compiles when numba is importable and ``MJROLL_NO_JIT`` is unset; otherwise it
+returns the function untouched, which is the reference implementation the tests compare with.
+"""
+
+import os
+
+JIT_ENABLED = False
+
+if not os.environ.get("MJROLL_NO_JIT"):
+    try:  # pragma: no cover - depends on the environment
+        import numba as _numba
+
+        JIT_ENABLED = True
+    except ImportError:  # pragma: no cover
+        _numba = None
+
+
+def njit(func=None, **options):
+    """Compile ``func`` with ``numba.njit(cache=True)`` when available, else return it as is."""
+
+    def wrap(f):
+        if not JIT_ENABLED:
+            return f
+        opts = {"cache": True, "nogil": True}
+        opts.update(options)
+        return _numba.njit(**opts)(f)
+
+    if func is None:
+        return wrap
+    return wrap(func)

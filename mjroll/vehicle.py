@@ -1,0 +1,437 @@
+"""The vehicle: the only simulation module that talks to MuJoCo.
+
+It loads the runway scene (which includes ``assets/apache.xml``), resolves every id once,
+offers named accessors over the raw MuJoCo arrays (dm_control's ``Physics`` wrapper is the
+model), applies force/moment pairs at named sites, and turns a MuJoCo warning or a
+non-finite state into a :class:`SimulationError`.
+
+Frames: world x down the runway, y left, z up (runway surface z = 0); body x forward, y left,
+z up, origin at the aircraft CG (the fuselage body origin). See :mod:`mjroll.frames`.
+
+State consistency: the scene uses MuJoCo's RK4 integrator. After :meth:`Vehicle.step` the
+positions derived by MuJoCo (site positions, tendon lengths, sensor values) agree with the new
+``qpos`` to O(dt^2) (the last RK4 stage is evaluated there; checked: 1e-6 m). Quantities
+needed for force computation are nevertheless computed from ``qpos``/``qvel`` directly, which
+avoids the classic stale-``xmat`` trap ([NOTES] mujoco_notes.md).
+
+Wrenches: :meth:`apply_at_site` accumulates body-frame force and moment at a fuselage site;
+:meth:`step` turns the sum into ``xfrc_applied`` of the fuselage (world frame, at the
+fuselage body origin, i.e. the CG), then clears the accumulator. The forces are held over the
+four RK4 stages (zero-order hold at the simulation step).
+
+Rolling resistance is applied here, each step, as a torque on each wheel axle opposing its
+spin, ``mu_roll * N * r * tanh(omega r / v_eps)``, from the tyre normal load N of the previous
+step (the touch sensors). Tyre sliding friction is MuJoCo's contact friction.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from mjroll import units
+
+WHEELS = ("left", "right", "tail")
+"""Wheel names, in the order of every per-wheel array returned by :class:`Vehicle`."""
+
+FUSELAGE_SITES = (
+    "cg",
+    "main_rotor_hub",
+    "tail_rotor_hub",
+    "wing_ac",
+    "stabilator_ac",
+    "fin_ac",
+    "fuselage_ref",
+)
+
+ROLLING_SPEED_EPS = 0.05
+"""[m/s] contact speed over which the rolling-resistance torque builds up (tanh width)."""
+
+INTEGRATORS = {
+    "Euler": mujoco.mjtIntegrator.mjINT_EULER,
+    "RK4": mujoco.mjtIntegrator.mjINT_RK4,
+    "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+}
+
+
+_LAST_WARNING = [""]
+
+
+def _record_warning(message: str) -> None:
+    # MuJoCo's default handler prints to stderr; keep the text for SimulationError instead.
+    _LAST_WARNING[0] = str(message).strip()
+
+
+mujoco.set_mju_user_warning(_record_warning)
+
+
+class SimulationError(RuntimeError):
+    """The simulation left the space where its numbers mean anything.
+
+    Attributes
+    ----------
+    kind : str
+        ``"mujoco_warning"`` or ``"non_finite"``.
+    time : float
+        Simulated time [s] at which it was detected.
+    """
+
+    def __init__(self, kind: str, message: str, time: float):
+        super().__init__(f"{kind} at t = {time:.3f} s: {message}")
+        self.kind = kind
+        self.time = time
+
+
+def assets_dir() -> Path:
+    """Folder holding the MJCF and vehicle data: bundled in the wheel, or the source tree."""
+    here = Path(__file__).resolve().parent
+    for candidate in (here / "_assets", here.parent / "assets"):
+        if (candidate / "runway_scene.xml").is_file():
+            return candidate
+    raise FileNotFoundError(
+        f"mjroll assets not found: looked in {here / '_assets'} and {here.parent / 'assets'}"
+    )
+
+
+@dataclass(frozen=True)
+class GearGeometry:
+    """Stated gear data read from the MJCF ``<custom>`` block (SI)."""
+
+    tire_radius: np.ndarray  # [m] per wheel
+    tire_stiffness: np.ndarray  # [N/m] per wheel
+    tire_damping: np.ndarray  # [N s/m] per wheel
+    strut_free_length: np.ndarray  # [m] per strut (fully extended length = spring length)
+    strut_full_stroke: np.ndarray  # [m] per strut
+    strut_stiffness: np.ndarray  # [N/m] per strut
+    rolling_friction: float  # [-]
+    unsprung_mass: float  # [kg]
+
+
+class Vehicle:
+    """AH-64A on the runway: MuJoCo model and data with named access.
+
+    Parameters
+    ----------
+    gross_mass : float, optional
+        Whole-aircraft mass [kg]. The fuselage mass is set to ``gross_mass`` minus the
+        unsprung gear mass, and the fuselage inertia is scaled in proportion (estimate: fuel
+        and stores sit near the CG, so this overstates the inertia change a little). Default:
+        the MJCF value, 21,000 lb.
+    timestep : float, optional
+        Simulation time step [s]; default the scene's.
+    integrator : str, optional
+        One of ``Euler``, ``RK4``, ``implicit``, ``implicitfast``; default the scene's (RK4).
+    scene : path, optional
+        MJCF scene file; default the bundled ``runway_scene.xml``.
+    """
+
+    def __init__(self, gross_mass=None, timestep=None, integrator=None, scene=None):
+        path = Path(scene) if scene is not None else assets_dir() / "runway_scene.xml"
+        self.model = mujoco.MjModel.from_xml_path(os.fspath(path))
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        if timestep is not None:
+            m.opt.timestep = float(timestep)
+        if integrator is not None:
+            m.opt.integrator = INTEGRATORS[integrator]
+
+        self.fuselage_id = m.body("fuselage").id
+        root = m.joint("root")
+        self._root_qpos = int(m.jnt_qposadr[root.id])
+        self._root_dof = int(m.jnt_dofadr[root.id])
+        self.site_id = {name: m.site(name).id for name in FUSELAGE_SITES}
+        for name in FUSELAGE_SITES:
+            if m.site_bodyid[self.site_id[name]] != self.fuselage_id:
+                raise ValueError(f"site {name!r} must belong to the fuselage body")
+        # Body-frame positions of the fuselage sites (constant: the fuselage is rigid).
+        self.site_pos_body = {name: m.site_pos[i].copy() for name, i in self.site_id.items()}
+        self.site_quat_body = {name: m.site_quat[i].copy() for name, i in self.site_id.items()}
+
+        self._wheel_site = np.array([m.site(f"wheel_{w}").id for w in WHEELS])
+        self._tire_geom = np.array([m.geom(f"tire_{w}").id for w in WHEELS])
+        wheel_joints = ("main_wheel_left", "main_wheel_right", "tail_wheel")
+        arm_joints = ("main_arm_left", "main_arm_right", "tail_arm")
+        self._wheel_dof = np.array([m.jnt_dofadr[m.joint(j).id] for j in wheel_joints])
+        self._arm_qpos = np.array([m.jnt_qposadr[m.joint(j).id] for j in arm_joints])
+        self._strut = np.array([m.tendon(f"strut_{w}").id for w in WHEELS])
+        self._touch_adr = np.array(
+            [m.sensor_adr[m.sensor(f"tire_load_{w}").id] for w in WHEELS]
+        )
+        self._crash_geoms = frozenset(m.geom(g).id for g in ("belly", "boom"))
+        self._runway_geom = m.geom("runway").id
+
+        def numeric(name):
+            return float(m.numeric(name).data[0])
+
+        self.gear = GearGeometry(
+            tire_radius=np.array([m.geom_size[g][0] for g in self._tire_geom]),
+            tire_stiffness=np.array(
+                [numeric("tire_stiffness_main")] * 2 + [numeric("tire_stiffness_tail")]
+            ),
+            tire_damping=np.array(
+                [numeric("tire_damping_main")] * 2 + [numeric("tire_damping_tail")]
+            ),
+            strut_free_length=np.array([m.tendon_lengthspring[t][1] for t in self._strut]),
+            strut_full_stroke=np.array(
+                [numeric("strut_full_stroke_main")] * 2 + [numeric("strut_full_stroke_tail")]
+            ),
+            strut_stiffness=np.array([m.tendon_stiffness[t] for t in self._strut]),
+            rolling_friction=numeric("rolling_friction"),
+            unsprung_mass=numeric("unsprung_mass"),
+        )
+        self._roll_coeff = self.gear.rolling_friction * self.gear.tire_radius  # [m]
+        self._wheel_radius = self.gear.tire_radius.copy()
+        self._rolling_table = tuple(
+            (int(self._wheel_dof[k]), int(self._touch_adr[k]), float(self._wheel_radius[k]), float(self._roll_coeff[k]))
+            for k in range(3)
+        )
+
+        self.design_gross_mass = float(m.body_subtreemass[self.fuselage_id])
+        self._design_fuselage_mass = float(m.body_mass[self.fuselage_id])
+        self._design_inertia = m.body_inertia[self.fuselage_id].copy()
+        if gross_mass is not None:
+            self.set_gross_mass(gross_mass)
+
+        self._force_body = np.zeros(3)
+        self._moment_body = np.zeros(3)
+        # Live view of MuJoCo's warning counters: checking it costs < 1 us per step, where
+        # iterating over data.warning costs ~70 us.
+        self._warning_view = self.data.warning.number
+        self._warning_total = 0
+        self._key_parked = m.key("parked").id
+        self.reset()
+
+    # ------------------------------------------------------------------ set-up
+    def set_gross_mass(self, gross_mass: float) -> None:
+        """Set the whole-aircraft mass [kg] (fuselage mass and proportional inertia)."""
+        unsprung = self.design_gross_mass - self._design_fuselage_mass
+        fuselage_mass = float(gross_mass) - unsprung
+        if not fuselage_mass > 0:
+            raise ValueError(f"gross mass {gross_mass} kg is below the unsprung mass")
+        ratio = fuselage_mass / self._design_fuselage_mass
+        self.model.body_mass[self.fuselage_id] = fuselage_mass
+        self.model.body_inertia[self.fuselage_id] = self._design_inertia * ratio
+        # body_subtreemass is a derived constant: refresh it (mj_setConst would also
+        # recompute body_invweight0, which would change the calibrated tyre stiffness, so it
+        # is deliberately not called: see tools/tire_solref.py).
+        self.model.body_subtreemass[self.fuselage_id] = float(gross_mass)
+
+    @property
+    def gross_mass(self) -> float:
+        """Whole-aircraft mass [kg]."""
+        return float(self.model.body_subtreemass[self.fuselage_id])
+
+    @property
+    def weight(self) -> float:
+        """Whole-aircraft weight [N]."""
+        return self.gross_mass * -float(self.model.opt.gravity[2])
+
+    @property
+    def timestep(self) -> float:
+        """Simulation time step [s]."""
+        return float(self.model.opt.timestep)
+
+    def reset(self, x: float = 0.0, y: float = 0.0, drop_height: float = 0.0, yaw: float = 0.0) -> None:
+        """Put the aircraft in the ``parked`` keyframe, moved to (x, y) [m] and raised by
+        ``drop_height`` [m], with heading ``yaw`` [rad] (aerospace sense: > 0 nose right)."""
+        mujoco.mj_resetDataKeyframe(self.model, self.data, self._key_parked)
+        q = self._root_qpos
+        self.data.qpos[q] = x
+        self.data.qpos[q + 1] = y
+        self.data.qpos[q + 2] += drop_height
+        if yaw:
+            c, s = math.cos(-yaw / 2), math.sin(-yaw / 2)
+            self.data.qpos[q + 3 : q + 7] = (c, 0.0, 0.0, s)
+        self._force_body[:] = 0.0
+        self._moment_body[:] = 0.0
+        self.data.xfrc_applied[:] = 0.0
+        self.data.qfrc_applied[:] = 0.0
+        mujoco.mj_forward(self.model, self.data)
+        self._warning_total = int(self._warning_view.sum())
+
+    # ------------------------------------------------------------------ state
+    @property
+    def time(self) -> float:
+        """Simulated time [s]."""
+        return float(self.data.time)
+
+    def quaternion(self) -> np.ndarray:
+        """Body->world unit quaternion (w, x, y, z) of the fuselage (a copy)."""
+        q = self._root_qpos
+        return self.data.qpos[q + 3 : q + 7].copy()
+
+    def rotation(self) -> np.ndarray:
+        """Body->world rotation matrix, computed from qpos (never stale)."""
+        from mjroll.frames import quat_to_matrix
+
+        return quat_to_matrix(self.quaternion())
+
+    def cg_position_world(self) -> np.ndarray:
+        """CG (fuselage body origin) position in the world frame [m]."""
+        q = self._root_qpos
+        return self.data.qpos[q : q + 3].copy()
+
+    def cg_velocity_world(self) -> np.ndarray:
+        """CG velocity in the world frame [m/s] (free-joint qvel[0:3] is world-frame)."""
+        v = self._root_dof
+        return self.data.qvel[v : v + 3].copy()
+
+    def cg_velocity_body(self) -> np.ndarray:
+        """CG velocity in the body frame [m/s]."""
+        return self.rotation().T @ self.cg_velocity_world()
+
+    def body_rates(self) -> np.ndarray:
+        """Angular velocity in the body frame [rad/s] (about body x fwd, y left, z up)."""
+        v = self._root_dof
+        return self.data.qvel[v + 3 : v + 6].copy()
+
+    def attitude(self) -> tuple[float, float, float]:
+        """Aerospace (roll, pitch, yaw) [rad]: right wing down, nose up, nose right > 0."""
+        from mjroll.frames import euler_from_quat
+
+        return euler_from_quat(self.quaternion())
+
+    def system_cg_world(self) -> np.ndarray:
+        """Centre of mass of the whole aircraft incl. gear parts [m] (from the last step)."""
+        return self.data.subtree_com[self.fuselage_id].copy()
+
+    def site_position_world(self, name: str) -> np.ndarray:
+        """World position of a fuselage site [m], from qpos."""
+        return self.cg_position_world() + self.rotation() @ self.site_pos_body[name]
+
+    def site_velocity_world(self, name: str) -> np.ndarray:
+        """World velocity of a fuselage site [m/s]: v_cg + R (omega x r)."""
+        r = self.site_pos_body[name]
+        return self.cg_velocity_world() + self.rotation() @ np.cross(self.body_rates(), r)
+
+    def hub_position_world(self, rotor: str = "main") -> np.ndarray:
+        """World position of the ``main`` or ``tail`` rotor hub [m]."""
+        return self.site_position_world(f"{rotor}_rotor_hub")
+
+    def hub_velocity_world(self, rotor: str = "main") -> np.ndarray:
+        """World velocity of the ``main`` or ``tail`` rotor hub [m/s]."""
+        return self.site_velocity_world(f"{rotor}_rotor_hub")
+
+    def wheel_centres_world(self) -> np.ndarray:
+        """(3, 3) world positions of the wheel centres [m], rows in :data:`WHEELS` order."""
+        return self.data.site_xpos[self._wheel_site].copy()
+
+    def wheel_heights(self) -> np.ndarray:
+        """Height of each undeformed tyre's lowest point above the runway [m] (< 0: the tyre
+        is deflected by that much)."""
+        return self.data.site_xpos[self._wheel_site, 2] - self._wheel_radius
+
+    def tire_loads(self) -> np.ndarray:
+        """Tyre normal loads [N], from the touch sensors."""
+        return self.data.sensordata[self._touch_adr].copy()
+
+    def strut_lengths(self) -> np.ndarray:
+        """Strut (tendon) lengths [m]."""
+        return self.data.ten_length[self._strut].copy()
+
+    def strut_strokes(self) -> np.ndarray:
+        """Strut compression from full extension [m] (0 = topped out)."""
+        return self.gear.strut_free_length - self.data.ten_length[self._strut]
+
+    def arm_angles(self) -> np.ndarray:
+        """Trailing-arm rotation from the static pose [rad] (> 0 wheel up)."""
+        return self.data.qpos[self._arm_qpos].copy()
+
+    def airframe_ground_contact(self) -> bool:
+        """True if the belly or tail boom touches the runway."""
+        d = self.data
+        for i in range(d.ncon):
+            c = d.contact[i]
+            if c.geom1 in self._crash_geoms or c.geom2 in self._crash_geoms:
+                return True
+        return False
+
+    # ------------------------------------------------------------------ forces
+    def apply_at_site(self, name: str, force_body, moment_body=None) -> None:
+        """Add a force [N] (and moment [N m]) in body axes acting at fuselage site ``name``.
+
+        The sum over all calls since the last step is applied at the next :meth:`step`.
+        """
+        r = self.site_pos_body[name]
+        f = np.asarray(force_body, dtype=float)
+        self._force_body += f
+        self._moment_body += np.cross(r, f)
+        if moment_body is not None:
+            self._moment_body += moment_body
+
+    def apply_world_force_at_cg(self, force_world) -> None:
+        """Add a world-frame force [N] at the CG (e.g. a tow-bar pull along the runway)."""
+        self._force_body += self.rotation().T @ np.asarray(force_world, dtype=float)
+
+    def _flush_wrench(self) -> None:
+        # Rotate the body-frame sums with R(q) from qpos, in scalars (no temporaries).
+        d = self.data
+        q = self._root_qpos
+        w, x, y, z = d.qpos[q + 3], d.qpos[q + 4], d.qpos[q + 5], d.qpos[q + 6]
+        r00 = 1 - 2 * (y * y + z * z)
+        r01 = 2 * (x * y - w * z)
+        r02 = 2 * (x * z + w * y)
+        r10 = 2 * (x * y + w * z)
+        r11 = 1 - 2 * (x * x + z * z)
+        r12 = 2 * (y * z - w * x)
+        r20 = 2 * (x * z - w * y)
+        r21 = 2 * (y * z + w * x)
+        r22 = 1 - 2 * (x * x + y * y)
+        fb, mb = self._force_body, self._moment_body
+        fx, fy, fz = fb[0], fb[1], fb[2]
+        mx, my, mz = mb[0], mb[1], mb[2]
+        xfrc = d.xfrc_applied[self.fuselage_id]
+        xfrc[0] = r00 * fx + r01 * fy + r02 * fz
+        xfrc[1] = r10 * fx + r11 * fy + r12 * fz
+        xfrc[2] = r20 * fx + r21 * fy + r22 * fz
+        xfrc[3] = r00 * mx + r01 * my + r02 * mz
+        xfrc[4] = r10 * mx + r11 * my + r12 * mz
+        xfrc[5] = r20 * mx + r21 * my + r22 * mz
+        fb.fill(0.0)
+        mb.fill(0.0)
+
+    def _apply_rolling_resistance(self) -> None:
+        d = self.data
+        sensordata, qvel, qfrc = d.sensordata, d.qvel, d.qfrc_applied
+        for dof, adr, radius, coeff in self._rolling_table:
+            qfrc[dof] = -coeff * sensordata[adr] * math.tanh(qvel[dof] * radius / ROLLING_SPEED_EPS)
+
+    # ------------------------------------------------------------------ stepping
+    def step(self) -> None:
+        """Apply the accumulated wrench and rolling resistance, advance one time step, and
+        raise :class:`SimulationError` on a MuJoCo warning or a non-finite state."""
+        self._flush_wrench()
+        self._apply_rolling_resistance()
+        mujoco.mj_step(self.model, self.data)
+        self.check()
+
+    def check(self) -> None:
+        """Raise :class:`SimulationError` if MuJoCo warned or the state is not finite."""
+        d = self.data
+        total = int(self._warning_view.sum())
+        if total != self._warning_total:
+            self._warning_total = total
+            text = _LAST_WARNING[0] or "MuJoCo warning"
+            raise SimulationError("mujoco_warning", text, d.time)
+        q = self._root_qpos
+        z = d.qpos[q + 2]
+        vx = d.qvel[self._root_dof]
+        if not (math.isfinite(z) and math.isfinite(vx) and abs(z) < 1e5 and abs(vx) < 1e4):
+            raise SimulationError("non_finite", "non-finite or runaway fuselage state", d.time)
+
+    def check_full(self) -> None:
+        """Like :meth:`check` but tests every entry of qpos and qvel (slower; used at ends)."""
+        self.check()
+        if not (np.all(np.isfinite(self.data.qpos)) and np.all(np.isfinite(self.data.qvel))):
+            raise SimulationError("non_finite", "non-finite entries in qpos/qvel", self.data.time)
+
+
+def weight_from_mass(mass: float) -> float:
+    """Weight [N] of a mass [kg] at standard gravity."""
+    return mass * units.G0
