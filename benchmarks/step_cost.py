@@ -1,0 +1,70 @@
+"""Cost of one simulation step on the gear, parked and towed, and the real-time factor.
+
+Run: ``python benchmarks/step_cost.py [--seconds S] [--repeat N]``. Prints, for each case,
+the median microseconds per step of the whole mjroll step (procedure + vehicle.step: wrench
+flush, rolling resistance, mj_step, checks) next to the bare ``mujoco.mj_step`` of the same
+model and time step (the floor), and the end-to-end real-time factor of ``sim.run``
+(simulated seconds per wall-clock second, history recording and summary included).
+Machines here are noisy (+/- 5-10 %): compare medians of several repeats.
+"""
+
+import argparse
+import statistics
+import time
+
+import mujoco
+
+from mjroll import config, sim
+
+
+def per_step_cost(scenario, seconds: float) -> tuple[float, float]:
+    vehicle = sim.build_vehicle(scenario)
+    vehicle.reset()
+    procedure = sim.PROCEDURES[scenario.procedure.kind](scenario, vehicle)
+    n = int(seconds / vehicle.timestep)
+    t0 = time.perf_counter()
+    for _ in range(n):
+        procedure.before_step(vehicle.time)
+        vehicle.step()
+    full = (time.perf_counter() - t0) / n * 1e6
+    vehicle.reset()
+    m, d = vehicle.model, vehicle.data
+    t0 = time.perf_counter()
+    for _ in range(n):
+        mujoco.mj_step(m, d)
+    bare = (time.perf_counter() - t0) / n * 1e6
+    return full, bare
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per measurement")
+    parser.add_argument("--repeat", type=int, default=5)
+    args = parser.parse_args()
+    cases = {
+        "parked": config.load_scenario(
+            config.builtin_scenario_path("parked"), overrides=[f"stop.max_time_s={args.seconds}"]
+        ),
+        "towed": config.load_scenario(
+            config.builtin_scenario_path("towed"),
+            overrides=[f"stop.max_time_s={args.seconds}", "stop.max_distance_m=null"],
+        ),
+    }
+    print(f"{'case':8s} {'dt [ms]':>8s} {'mjroll step [us]':>17s} {'bare mj_step [us]':>18s} "
+          f"{'overhead [us]':>14s} {'run RTF [x]':>12s} {'floor RTF [x]':>14s}")
+    for name, scenario in cases.items():
+        costs, bares, rtfs = [], [], []
+        for _ in range(args.repeat):
+            full, bare = per_step_cost(scenario, args.seconds)
+            costs.append(full)
+            bares.append(bare)
+            result = sim.run(scenario)
+            rtfs.append(result.summary["simulated_time"] / result.summary["wall_time"])
+        dt = result.summary["timestep"]
+        c, b = statistics.median(costs), statistics.median(bares)
+        print(f"{name:8s} {dt * 1e3:8.2f} {c:17.1f} {b:18.1f} {c - b:14.1f} "
+              f"{statistics.median(rtfs):12.1f} {dt / (b * 1e-6):14.1f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,5 @@
+import sys
+
+from mjroll.cli import main
+
+sys.exit(main())

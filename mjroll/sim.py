@@ -1,0 +1,465 @@
+"""The fixed-step simulation loop, its result object and the result writers.
+
+``run(scenario)`` builds the :class:`~mjroll.vehicle.Vehicle`, lets it settle on its gear
+(``simulation.settle_time``, clock not running), then steps a *procedure* (what is done to
+the aircraft: parked, towed, and, once the force models and pilot exist, flown) until a stop
+condition, recording a history at ``outputs.history_rate``. Every run ends with an
+``outcome`` (``success`` or a named failure) and a ``reason``; a diverging simulation is an
+outcome, never an exception.
+
+Units: everything in :class:`RunResult` is SI; :func:`write_outputs` converts at the edge to
+suffixed names (``summary.json``: ``*_ft``, ``*_kt``, ``*_lbf`` ...; ``history.csv``
+columns likewise).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import time as _time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from mjroll import units
+from mjroll.vehicle import WHEELS, SimulationError, Vehicle
+
+# --------------------------------------------------------------------------- channels
+# History channels: (SI name, output column, factor that divides the SI value, format).
+# Columns carry the unit suffix of the value written.
+HISTORY_CHANNELS = (
+    ("time", "time_s", 1.0, "{:.4f}"),
+    ("x", "distance_ft", units.FT, "{:.3f}"),
+    ("y", "lateral_offset_ft", units.FT, "{:.4f}"),
+    ("cg_height", "cg_height_ft", units.FT, "{:.4f}"),
+    ("ground_speed", "ground_speed_kt", units.KT, "{:.4f}"),
+    ("climb_rate", "climb_rate_fpm", units.FPM, "{:.2f}"),
+    ("roll", "roll_deg", units.DEG, "{:.4f}"),
+    ("pitch", "pitch_deg", units.DEG, "{:.4f}"),
+    ("yaw", "yaw_deg", units.DEG, "{:.4f}"),
+    ("roll_rate", "roll_rate_deg_s", units.DEG, "{:.4f}"),
+    ("pitch_rate", "pitch_rate_deg_s", units.DEG, "{:.4f}"),
+    ("yaw_rate", "yaw_rate_deg_s", units.DEG, "{:.4f}"),
+    *(
+        (f"wheel_height_{w}", f"wheel_height_{w}_ft", units.FT, "{:.4f}")
+        for w in WHEELS
+    ),
+    *((f"tire_load_{w}", f"tire_load_{w}_lbf", units.LBF, "{:.2f}") for w in WHEELS),
+    *((f"strut_stroke_{w}", f"strut_stroke_{w}_in", units.IN, "{:.4f}") for w in WHEELS),
+    ("tow_force", "tow_force_lbf", units.LBF, "{:.2f}"),
+)
+HISTORY_NAMES = tuple(c[0] for c in HISTORY_CHANNELS)
+_CH = {name: i for i, name in enumerate(HISTORY_NAMES)}
+
+# Summary fields: (SI name, output key, factor dividing the SI value). Fields absent from a
+# run's summary are omitted; string/bool fields are written as they are.
+SUMMARY_FIELDS = (
+    ("outcome", "outcome", None),
+    ("reason", "reason", None),
+    ("scenario", "scenario", None),
+    ("procedure", "procedure", None),
+    ("gross_mass", "gross_weight_lb", units.LB),
+    ("weight", "weight_lbf", units.LBF),
+    ("distance", "distance_ft", units.FT),
+    ("final_ground_speed", "final_ground_speed_kt", units.KT),
+    ("tire_load_sum", "tire_load_sum_lbf", units.LBF),
+    ("load_sum_error", "load_sum_error_pct", 0.01),
+    ("tail_load_fraction", "tail_load_fraction_pct", 0.01),
+    ("tail_load_fraction_lever", "tail_load_fraction_lever_arm_pct", 0.01),
+    *((f"tire_load_{w}", f"tire_load_{w}_lbf", units.LBF) for w in WHEELS),
+    *((f"tire_deflection_{w}", f"tire_deflection_{w}_in", units.IN) for w in WHEELS),
+    *((f"strut_stroke_{w}", f"strut_stroke_{w}_in", units.IN) for w in WHEELS),
+    *((f"strut_stroke_fraction_{w}", f"strut_stroke_fraction_{w}_pct", 0.01) for w in WHEELS),
+    *((f"peak_tire_load_{w}", f"peak_tire_load_{w}_lbf", units.LBF) for w in WHEELS),
+    ("settle_time", "settle_time_s", 1.0),
+    ("residual_speed", "residual_speed_ft_s", units.FT),
+    ("mean_tow_force", "mean_tow_force_lbf", units.LBF),
+    ("rolling_drag_predicted", "rolling_drag_predicted_lbf", units.LBF),
+    ("tow_drag_error", "tow_drag_error_pct", 0.01),
+    ("max_lateral_drift", "max_lateral_drift_ft", units.FT),
+    ("max_heading_deviation", "max_heading_deviation_deg", units.DEG),
+    ("simulated_time", "simulated_time_s", 1.0),
+    ("wall_time", "wall_time_s", 1.0),
+    ("steps", "steps", None),
+    ("timestep", "timestep_s", 1.0),
+    ("real_time_factor", "real_time_factor", None),
+)
+
+SETTLED_SPEED = 1e-3
+"""[m/s] largest velocity of any degree of freedom for the aircraft to count as settled."""
+
+
+@dataclass
+class RunResult:
+    """What a run produced, in SI units.
+
+    Attributes
+    ----------
+    scenario : Scenario
+        The validated scenario that was run.
+    history : dict of str -> ndarray
+        Equal-length arrays, one per entry of :data:`HISTORY_NAMES` (NaN where a channel
+        does not apply), plus ``phase`` (array of str).
+    summary : dict
+        SI scalars and the strings ``outcome`` and ``reason``.
+    """
+
+    scenario: object
+    history: dict
+    summary: dict
+    phases: list = field(default_factory=list)
+
+    @property
+    def outcome(self) -> str:
+        return self.summary["outcome"]
+
+
+# --------------------------------------------------------------------------- recorder
+class Recorder:
+    """Preallocated history buffer, filled every ``every`` steps (no per-step allocation)."""
+
+    def __init__(self, capacity: int):
+        self.buffer = np.full((capacity, len(HISTORY_NAMES)), np.nan)
+        self.phase = np.empty(capacity, dtype=object)
+        self.n = 0
+
+    def record(self, vehicle: Vehicle, t: float, phase: str, tow_force: float) -> None:
+        if self.n >= len(self.buffer):
+            return
+        row = self.buffer[self.n]
+        d = vehicle.data
+        q = d.qpos
+        v = d.qvel
+        row[0] = t
+        row[1] = q[0]
+        row[2] = q[1]
+        row[3] = q[2]
+        row[4] = math.hypot(v[0], v[1])
+        row[5] = v[2]
+        w, x, y, z = q[3], q[4], q[5], q[6]
+        r20 = 2 * (x * z - w * y)
+        row[6] = math.atan2(2 * (y * z + w * x), 1 - 2 * (x * x + y * y))
+        row[7] = math.asin(max(-1.0, min(1.0, r20)))
+        row[8] = -math.atan2(2 * (x * y + w * z), 1 - 2 * (y * y + z * z))
+        row[9] = v[3]
+        row[10] = -v[4]
+        row[11] = -v[5]
+        row[12:15] = vehicle.wheel_heights()
+        row[15:18] = d.sensordata[vehicle._touch_adr]
+        row[18:21] = vehicle.strut_strokes()
+        row[21] = tow_force
+        self.phase[self.n] = phase
+        self.n += 1
+
+    def arrays(self) -> dict:
+        out = {name: self.buffer[: self.n, i].copy() for i, name in enumerate(HISTORY_NAMES)}
+        out["phase"] = np.array(self.phase[: self.n], dtype=str)
+        return out
+
+
+# --------------------------------------------------------------------------- procedures
+class Procedure:
+    """What is done to the aircraft each step. Subclasses override the hooks."""
+
+    kind = "base"
+    phase = "ground"
+
+    def __init__(self, scenario, vehicle: Vehicle):
+        self.scenario = scenario
+        self.vehicle = vehicle
+        self.tow_force = 0.0
+
+    def before_step(self, t: float) -> None:
+        """Apply this step's forces (accumulate them on the vehicle)."""
+
+    def finished(self, t: float) -> str | None:
+        """Return a reason string to stop with success, or None to go on."""
+        return None
+
+    def summary(self, history: dict) -> dict:
+        return {}
+
+
+class Parked(Procedure):
+    """Nothing applied: the aircraft stands (or, with a drop height, falls) on its gear."""
+
+    kind = "parked"
+    phase = "parked"
+
+
+class Tow(Procedure):
+    """A horizontal force along the runway at the CG: prescribed, or a tow vehicle holding a
+    ground speed with a PI law (the tow-bar force is then the measured rolling drag)."""
+
+    kind = "tow"
+    phase = "tow"
+    # PI gains of the tow vehicle, per kg of aircraft: time constant ~0.5 s, integral
+    # that trims out the drag in a few seconds; force capped at +/- 0.3 g.
+    KP_PER_KG = 2.0  # [N/(m/s)/kg]
+    KI_PER_KG = 0.8  # [N/m/kg]
+    MAX_ACCEL = 0.3 * units.G0
+
+    def __init__(self, scenario, vehicle):
+        super().__init__(scenario, vehicle)
+        proc = scenario.procedure
+        self.target_speed = getattr(proc, "tow_speed", None)
+        self.fixed_force = getattr(proc, "tow_force", None)
+        m = vehicle.gross_mass
+        self.kp = self.KP_PER_KG * m
+        self.ki = self.KI_PER_KG * m
+        self.limit = self.MAX_ACCEL * m
+        self.integral = 0.0
+        self.dt = vehicle.timestep
+
+    def before_step(self, t):
+        if self.target_speed is None:
+            force = float(self.fixed_force or 0.0)
+        else:
+            error = self.target_speed - self.vehicle.data.qvel[0]
+            force = self.kp * error + self.ki * self.integral
+            if -self.limit < force < self.limit:
+                self.integral += error * self.dt  # anti-windup: integrate only unsaturated
+            force = max(-self.limit, min(self.limit, force))
+        self.tow_force = force
+        self.vehicle.apply_world_force_at_cg((force, 0.0, 0.0))
+
+    def summary(self, history):
+        out = {}
+        t = history["time"]
+        if len(t) < 4:
+            return out
+        # Steady part: the last 40 % of the run (the tow vehicle has reached its speed).
+        steady = t >= t[0] + 0.6 * (t[-1] - t[0])
+        loads = sum(history[f"tire_load_{w}"][steady] for w in WHEELS)
+        mu = self.vehicle.gear.rolling_friction
+        out["mean_tow_force"] = float(np.mean(history["tow_force"][steady]))
+        out["rolling_drag_predicted"] = float(mu * np.mean(loads))
+        if out["rolling_drag_predicted"] > 0:
+            out["tow_drag_error"] = out["mean_tow_force"] / out["rolling_drag_predicted"] - 1.0
+        return out
+
+
+PROCEDURES = {"parked": Parked, "tow": Tow}
+
+
+def available_procedures() -> tuple[str, ...]:
+    """Procedure kinds this version can run."""
+    return tuple(PROCEDURES)
+
+
+class NotAvailableError(RuntimeError):
+    """The scenario asks for something this version of mjroll cannot run yet."""
+
+
+# --------------------------------------------------------------------------- run
+def build_vehicle(scenario) -> Vehicle:
+    sim = scenario.simulation
+    return Vehicle(
+        gross_mass=scenario.vehicle.gross_weight,
+        timestep=sim.timestep,
+        integrator=sim.integrator,
+    )
+
+
+def run(scenario, progress=None) -> RunResult:
+    """Run a validated scenario and return its :class:`RunResult` (never raises for a
+    diverging simulation: that is an outcome). ``progress``, if given, is called as
+    ``progress(t, t_max)`` about once per simulated second."""
+    kind = scenario.procedure.kind
+    if kind not in PROCEDURES:
+        raise NotAvailableError(
+            f"{scenario.source}: procedure.kind = {kind!r}: not available in this version "
+            f"(the rotor, airframe and pilot models are not built yet); available: "
+            f"{', '.join(PROCEDURES)}"
+        )
+    wall0 = _time.perf_counter()
+    vehicle = build_vehicle(scenario)
+    init = scenario.initial
+    vehicle.reset(x=init.distance, drop_height=init.drop_height)
+    dt = vehicle.timestep
+    summary: dict = {
+        "scenario": scenario.name,
+        "procedure": kind,
+        "gross_mass": vehicle.gross_mass,
+        "weight": vehicle.weight,
+        "timestep": dt,
+    }
+    outcome, reason = "success", ""
+    steps = 0
+    try:
+        # Settle on the gear with the clock stopped.
+        n_settle = int(round(scenario.simulation.settle_time / dt))
+        for _ in range(n_settle):
+            vehicle.step()
+        steps += n_settle
+        if init.speed:
+            _set_ground_speed(vehicle, init.speed)
+    except SimulationError as err:
+        outcome, reason = "diverged", f"while settling: {err}"
+
+    procedure = PROCEDURES[kind](scenario, vehicle)
+    t_max = scenario.stop.max_time
+    max_distance = scenario.stop.max_distance
+    every = max(1, int(round(1.0 / (scenario.outputs.history_rate * dt))))
+    n_steps = int(math.ceil(t_max / dt - 1e-9))
+    recorder = Recorder(n_steps // every + 2)
+    t0 = vehicle.time
+    x0 = float(vehicle.data.qpos[0])
+    recorder.record(vehicle, 0.0, procedure.phase, 0.0)
+    peak = np.zeros(3)
+    next_progress = 1.0
+    i = 0
+    if outcome == "success":
+        for i in range(1, n_steps + 1):
+            procedure.before_step(vehicle.time - t0)
+            try:
+                vehicle.step()
+            except SimulationError as err:
+                outcome, reason = "diverged", str(err)
+                break
+            t = vehicle.time - t0
+            loads = vehicle.data.sensordata[vehicle._touch_adr]
+            np.maximum(peak, loads, out=peak)
+            if i % every == 0:
+                recorder.record(vehicle, t, procedure.phase, procedure.tow_force)
+            if vehicle.data.ncon > 3 and vehicle.airframe_ground_contact():
+                outcome, reason = "ground_contact", f"airframe touched the runway at t = {t:.2f} s"
+                break
+            if max_distance is not None and vehicle.data.qpos[0] - x0 >= max_distance:
+                reason = f"reached the stop distance {max_distance / units.FT:.0f} ft"
+                break
+            done = procedure.finished(t)
+            if done:
+                reason = done
+                break
+            if progress is not None and t >= next_progress:
+                progress(t, t_max)
+                next_progress += 1.0
+        else:
+            reason = f"reached the stop time {t_max:g} s"
+        if recorder.n and recorder.buffer[recorder.n - 1, 0] < vehicle.time - t0 - 1e-9:
+            recorder.record(vehicle, vehicle.time - t0, procedure.phase, procedure.tow_force)
+    steps += i
+    try:
+        vehicle.check_full()
+    except SimulationError as err:
+        if outcome == "success":
+            outcome, reason = "diverged", str(err)
+
+    history = recorder.arrays()
+    summary.update(_ground_summary(vehicle, history, peak))
+    summary.update(procedure.summary(history))
+    wall = _time.perf_counter() - wall0
+    sim_time = vehicle.time - t0
+    summary.update(
+        outcome=outcome,
+        reason=reason,
+        simulated_time=sim_time,
+        wall_time=wall,
+        steps=steps,
+        real_time_factor=(sim_time / wall) if wall > 0 else None,
+    )
+    return RunResult(scenario=scenario, history=history, summary=summary)
+
+
+def _set_ground_speed(vehicle: Vehicle, speed: float) -> None:
+    """Give the aircraft a ground speed [m/s] along the runway with its wheels rolling."""
+    d = vehicle.data
+    d.qvel[0] = speed
+    for k in range(3):
+        d.qvel[vehicle._wheel_dof[k]] = -speed / vehicle.gear.tire_radius[k]
+
+
+def _ground_summary(vehicle: Vehicle, history: dict, peak: np.ndarray) -> dict:
+    """Gear and contact figures at the end of the run (SI)."""
+    out: dict = {}
+    d = vehicle.data
+    loads = vehicle.tire_loads()
+    strokes = vehicle.strut_strokes()
+    heights = vehicle.wheel_heights()
+    weight = vehicle.weight
+    out["distance"] = float(history["x"][-1] - history["x"][0]) if len(history["x"]) else 0.0
+    out["final_ground_speed"] = float(math.hypot(d.qvel[0], d.qvel[1]))
+    out["tire_load_sum"] = float(loads.sum())
+    out["load_sum_error"] = float(loads.sum() / weight - 1.0)
+    if loads.sum() > 0:
+        out["tail_load_fraction"] = float(loads[2] / loads.sum())
+    # Lever-arm split from the whole-aircraft CG and the wheel contact points (x only).
+    cg = vehicle.system_cg_world()
+    wheels = vehicle.wheel_centres_world()
+    x_main = 0.5 * (wheels[0, 0] + wheels[1, 0])
+    x_tail = wheels[2, 0]
+    out["tail_load_fraction_lever"] = float((x_main - cg[0]) / (x_main - x_tail))
+    for k, w in enumerate(WHEELS):
+        out[f"tire_load_{w}"] = float(loads[k])
+        out[f"tire_deflection_{w}"] = float(max(0.0, -heights[k]))
+        out[f"strut_stroke_{w}"] = float(strokes[k])
+        out[f"strut_stroke_fraction_{w}"] = float(strokes[k] / vehicle.gear.strut_full_stroke[k])
+        out[f"peak_tire_load_{w}"] = float(peak[k])
+    out["residual_speed"] = float(np.abs(d.qvel[:6]).max()) if out["final_ground_speed"] < 0.05 else None
+    # Time after which every gear and fuselage speed stays below SETTLED_SPEED [m/s]: from
+    # the recorded vertical speed and rates (the aircraft is settled when it has stopped).
+    t = history["time"]
+    if len(t):
+        moving = (
+            (np.abs(history["climb_rate"]) > SETTLED_SPEED)
+            | (np.abs(history["pitch_rate"]) > SETTLED_SPEED)
+            | (np.abs(history["roll_rate"]) > SETTLED_SPEED)
+        )
+        idx = np.nonzero(moving)[0]
+        out["settle_time"] = float(t[idx[-1] + 1]) if len(idx) and idx[-1] + 1 < len(t) else (
+            float(t[0]) if not len(idx) else None
+        )
+        y = history["y"]
+        out["max_lateral_drift"] = float(np.max(np.abs(y - y[0])))
+        yaw = history["yaw"]
+        out["max_heading_deviation"] = float(np.max(np.abs(yaw - yaw[0])))
+    return out
+
+
+# --------------------------------------------------------------------------- writers
+def summary_for_output(summary: dict) -> dict:
+    """Convert an SI summary to the suffixed, JSON-ready dict written by the CLI."""
+    out = {}
+    for si_name, key, factor in SUMMARY_FIELDS:
+        if si_name not in summary:
+            continue
+        value = summary[si_name]
+        if value is None or isinstance(value, (str, bool)) or factor is None:
+            out[key] = _json_scalar(value)
+        else:
+            out[key] = _json_scalar(float(value) / factor)
+    return out
+
+
+def _json_scalar(value):
+    if isinstance(value, (np.floating, float)):
+        value = float(value)
+        return value if math.isfinite(value) else None
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.bool_):
+        return bool(value)
+    return value
+
+
+def write_outputs(result: RunResult, out_dir) -> tuple[Path, Path]:
+    """Write ``summary.json`` and ``history.csv`` (suffixed units) into ``out_dir``."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    summary_path = out / "summary.json"
+    summary_path.write_text(json.dumps(summary_for_output(result.summary), indent=2) + "\n")
+    history_path = out / "history.csv"
+    h = result.history
+    n = len(h["time"])
+    with history_path.open("w", newline="") as fh:
+        writer = csv.writer(fh)
+        writer.writerow([c[1] for c in HISTORY_CHANNELS] + ["phase"])
+        cols = [(h[name] / factor, fmt) for name, _, factor, fmt in HISTORY_CHANNELS]
+        for i in range(n):
+            row = ["" if not math.isfinite(col[i]) else fmt.format(col[i]) for col, fmt in cols]
+            row.append(h["phase"][i])
+            writer.writerow(row)
+    return summary_path, history_path
