@@ -50,11 +50,14 @@ def main() -> None:
   <option timestep="0.004" integrator="RK4" gravity="0 0 -9.80665" density="0" viscosity="0" cone="elliptic"
           impratio="1"/>
   <size memory="4M"/>
+  <!-- The model extent scales the clipping planes and default camera distances; the runway
+       would make it ~1.5 km and clip the aircraft, so it is set to the aircraft's size. -->
+  <statistic extent="20" center="0 0 1.5"/>
 
   <visual>
     <global offwidth="1280" offheight="720" azimuth="120" elevation="-15"/>
     <quality shadowsize="0" offsamples="0"/>
-    <map znear="0.05" zfar="2000" haze="0.2"/>
+    <map znear="0.01" zfar="250" haze="0.15"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5" specular="0 0 0"/>
     <rgba haze="0.72 0.80 0.90 1"/>
   </visual>
@@ -84,7 +87,7 @@ def main() -> None:
     <geom name="runway_surface" class="runway_visual" type="box" pos="{START + LENGTH / 2:.1f} 0 0.001"
           size="{LENGTH / 2:.1f} {WIDTH / 2:.1f} 0.001" material="asphalt"/>
 {body}
-    <camera name="tower" mode="targetbodycom" target="fuselage" pos="600 -120 25" fovy="35"/>
+    <camera name="tower" mode="targetbodycom" target="fuselage" pos="150 -60 12" fovy="25"/>
   </worldbody>
 </mujoco>
 """
