@@ -1,0 +1,106 @@
+# Draft airframe and engine parameters for mjroll.aero and mjroll.engine (AH-64A, 21,000 lb study).
+# The lead merges these sections into assets/apache.yaml.
+# References: [PAPER] shared/reference/roll_on_takeoff_paper.md; [DOSSIER] shared/reference/apache_data.md;
+# [TM84281] NASA TM-84281 p.33 (via marek-cel/mscsim Fuselage.cpp); [PROUTY] Prouty 1986;
+# [VITERNA] Viterna & Corrigan 1982; [HELMBOLD] Helmbold 1942; [McCORMICK] McCormick 1979 (Wieselsberger);
+# [DATCOM] USAF DATCOM s4.9; [ADS10] ADS-10C-SP; [MENAKER-ROSEN] seed ref [16].
+# Grades as in the dossier: A primary source, B secondary/arithmetic, C game/hobby data, E estimate.
+# Sign conventions: fuselage coefficients use conventional aircraft signs (Y right, R right wing down,
+# M nose up, N nose right); surface incidence is leading edge up (horizontal) / left (fin).
+# Surface positions are NOT here: they are the MJCF sites wing_ac, stabilator_ac, fin_ac.
+# Rotor radius is NOT here: download and wake kernels take it from the rotor section.
+
+fuselage:
+  flat_plate_area_ft2: {value: 32.0, grade: E, source: "[DOSSIER] s4, s11 gap 5", why: "30-35 ft^2 clean with 4 pylons (UH-60 23.6 ft^2 +30-40 % for fixed gear, gun, turret, pylons); to be calibrated so P_req(61 kt) ~ 1660 shp"}
+  side_drag_area_m2: {value: 16.0, grade: E, source: "estimate", why: "side projected area ~20 m^2 (15 m x ~1.4 m mean height, fin excluded) x C_D ~0.8"}
+  vertical_drag_area_m2: {value: 12.0, grade: E, source: "estimate", why: "plan area of the narrow fuselage ~14 m^2 (wings excluded) x C_D ~0.85; free-stream vertical flow only, the rotor wake is the download"}
+  lift_q0_m2: {value: 0.0, grade: E, source: "estimate", why: "no AH-64 data; ADS-10 form (L/q)_0"}
+  lift_q_alpha_m2_per_rad: {value: 2.5, grade: E, source: "estimate", why: "order of UH-60-class fuselage lift slopes (~0.45 ft^2/deg)"}
+  side_q_beta_m2_per_rad: {value: -8.0, grade: E, source: "estimate", why: "force opposing sideslip, about half the side drag area per radian"}
+  roll_q_beta_m3_per_rad: {value: -2.0, grade: E, source: "estimate", why: "small fuselage dihedral effect"}
+  pitch_q0_m3: {value: 0.0, grade: E, source: "estimate", why: "no data"}
+  pitch_q_alpha_m3_per_rad: {value: 30.0, grade: E, source: "estimate", why: "Munk moment 2(k2-k1)Vol with Vol ~22 m^3, reduced ~25 % for viscous effects"}
+  yaw_q_beta_m3_per_rad: {value: -40.0, grade: E, source: "estimate", why: "Munk yaw moment, larger side area than plan area; fin adds the stability"}
+
+download:
+  area_m2: {value: 18.5, grade: E, source: "[DOSSIER] s4, s11 gap 5", why: "fuselage under the disc ~12 m^2 + stub wings and stores ~6.5 m^2"}
+  drag_coefficient: {value: 1.3, grade: E, source: "[DOSSIER] s11 gap 5", why: "bluff bodies in vertical flow; with the area gives hover OGE download k^2 C_D A / (4 A_disc) = 6.0 % of thrust (target 5-7 %)"}
+  depth_below_hub_m: {value: 2.0, grade: E, source: "[DOSSIER] s2 (hub 2.07 m above CG)", why: "centroid of fuselage and wings near CG height"}
+  strip_half_length_m: {value: 4.0, grade: E, source: "estimate", why: "fore-aft half-length of the area under the disc; with depth 2 m the download starts to fade at chi ~59 deg and is zero at ~80 deg"}
+
+wing:
+  area_m2: {value: 6.0, grade: E, source: "[DOSSIER] s4", why: "geometric estimate 2 x (2.1 m x 1.4-1.6 m); game gives 6.8 m^2 (C)"}
+  span_m: {value: 5.23, grade: C, source: "[DOSSIER] s4 public dimension data"}
+  section_lift_slope_per_rad: {value: 5.655, grade: E, source: "[DOSSIER] s2", why: "0.9 x 2 pi thin-aerofoil value"}
+  span_efficiency: {value: 0.85, grade: E, source: "estimate", why: "stub wing with pylons and fuselage junction"}
+  zero_lift_angle_deg: {value: 0.0, grade: E, source: "estimate", why: "section unknown; taken symmetric"}
+  stall_angle_positive_deg: {value: 15.0, grade: E, source: "[DOSSIER] s9.6 (mscsim UH-60 stabilizer peak at 15 deg)", why: "moderate-AR surface"}
+  stall_angle_negative_deg: {value: -15.0, grade: E, source: "as above", why: "symmetric section"}
+  stall_rounding_deg: {value: 3.0, grade: E, source: "estimate", why: "round-off below the peak"}
+  post_stall_blend_deg: {value: 10.0, grade: E, source: "[PROUTY] form", why: "blend width to the flat plate"}
+  cd0: {value: 0.015, grade: E, source: "estimate", why: "thick stub wing; pylon and store drag are in f_e"}
+  cd90: {value: 1.2, grade: E, source: "[DOSSIER] s9.6; [VITERNA] 1.11 + 0.018 AR = 1.19", why: "flat-plate normal force"}
+  incidence_deg: {value: 5.0, grade: E, source: "[DOSSIER] s4, s11 gap 6", why: "not found; dossier recommends +5 deg (game shows ~5 deg, meaning unclear)"}
+  ground_effect: {value: true, grade: B, source: "[PAPER] s II (DATCOM ground influence on wing and stabilator)"}
+
+stabilator:
+  area_m2: {value: 3.45, grade: C, source: "[DOSSIER] s4 (game 3.22 m x 1.07 m)"}
+  span_m: {value: 3.40, grade: E, source: "[DOSSIER] s4 (Jane's-type span recalled)", why: "recalled 11 ft 2 in, not seen in a source; game 3.22 m"}
+  section_lift_slope_per_rad: {value: 5.655, grade: E, source: "0.9 x 2 pi", why: "thin-aerofoil 2 pi reduced 10 % for thickness and viscosity"}
+  span_efficiency: {value: 0.9, grade: E, source: "estimate", why: "typical planar tail surface"}
+  zero_lift_angle_deg: {value: 0.0, grade: E, source: "estimate", why: "symmetric section"}
+  stall_angle_positive_deg: {value: 15.0, grade: C, source: "[DOSSIER] s9.6 mscsim UH-60 stabilizer C_L peak at 15 deg"}
+  stall_angle_negative_deg: {value: -15.0, grade: C, source: "as above (symmetric)"}
+  stall_rounding_deg: {value: 3.0, grade: E, source: "estimate", why: "smooth peak, width chosen so the peak stays at the stated stall angle"}
+  post_stall_blend_deg: {value: 10.0, grade: E, source: "[PROUTY] form", why: "blend width to the flat plate, no data"}
+  cd0: {value: 0.012, grade: E, source: "estimate", why: "thin symmetric section at low Reynolds number"}
+  cd90: {value: 1.2, grade: C, source: "[DOSSIER] s9.6 mscsim UH-60 stabilizer C_D 1.2 at 90 deg"}
+  rigging_incidence_deg: {value: 0.0, grade: E, source: "estimate", why: "schedule below gives the incidence"}
+  ground_effect: {value: true, grade: B, source: "[PAPER] s II"}
+  schedule:
+    speed_1_kt: {value: 30.0, grade: E, source: "[DOSSIER] s4, s11 gap 6 (flashcards, likely AH-64D)", why: "mode logic described for the AH-64D; the A schedule is not public"}
+    incidence_1_deg: {value: 35.0, grade: A, source: "[DOSSIER] s4 TM 1-1520-238-23-7-2 rig 34-36 deg", why: "trailing edge down, full travel"}
+    speed_2_kt: {value: 80.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "dossier recommendation, no source"}
+    incidence_2_deg: {value: 0.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "streamlined in cruise"}
+    speed_3_kt: {value: 120.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "dossier recommendation, no source"}
+    incidence_3_deg: {value: -2.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "constant above speed_3"}
+
+fin:
+  area_ft2: {value: 30.0, grade: E, source: "[DOSSIER] s4, s11 gap 6", why: "25-35 ft^2; game 6.1 m^2 likely overstated"}
+  span_m: {value: 2.3, grade: E, source: "estimate", why: "fin height from the boom to the TR hub region; AR ~1.9"}
+  section_lift_slope_per_rad: {value: 5.655, grade: E, source: "0.9 x 2 pi", why: "thin-aerofoil 2 pi reduced 10 %"}
+  span_efficiency: {value: 0.9, grade: E, source: "estimate", why: "typical; end plate by the boom ignored"}
+  zero_lift_angle_deg: {value: 5.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "camber for a force to the right (-y) at zero sideslip: C_L = -0.2, ~1.3 kN at 120 kt SL, ~25 % of the antitorque (MR CCW from above, E)"}
+  stall_angle_positive_deg: {value: 25.0, grade: E, source: "estimate", why: "low-aspect-ratio fins stall late"}
+  stall_angle_negative_deg: {value: -25.0, grade: E, source: "estimate", why: "symmetric about the chord"}
+  stall_rounding_deg: {value: 3.0, grade: E, source: "estimate", why: "smooth peak at the stated stall angle"}
+  post_stall_blend_deg: {value: 10.0, grade: E, source: "[PROUTY] form", why: "blend width to the flat plate, no data"}
+  cd0: {value: 0.012, grade: E, source: "estimate", why: "thin section"}
+  cd90: {value: 1.2, grade: E, source: "[VITERNA] 1.11 + 0.018 AR = 1.14; 1.2 kept for all surfaces", why: "flat-plate value as for the other surfaces"}
+  incidence_deg: {value: 0.0, grade: E, source: "estimate", why: "the camber carries the offset"}
+  ground_effect: {value: false, grade: B, source: "vertical surface"}
+
+wake:
+  far_wake_ratio: {value: 2.0, grade: B, source: "momentum theory; [PAPER] s II, [MENAKER-ROSEN] growth from v_i to 2 v_i"}
+  growth_length_ratio: {value: 1.0, grade: B, source: "axial velocity of a semi-infinite vortex cylinder v_i (1 + s / sqrt(s^2 + R^2))", why: "Menaker-Rosen calibration not available"}
+  edge_width_ratio: {value: 0.1, grade: E, source: "estimate", why: "smooth wake edge, width 0.1 R (0.73 m), avoids force jumps at the tail"}
+  max_skew_angle_deg: {value: 88.0, grade: E, source: "numerical clamp", why: "keeps s = -z / cos(chi) finite"}
+
+ground_effect_surfaces:
+  model: {value: "wieselsberger_helmbold", grade: B, source: "[McCORMICK] phi = (16h/b)^2 / (1 + (16h/b)^2); [HELMBOLD] slope with AR/phi; [DATCOM] s4.9 same effect by charts"}
+  applies_to: {value: [wing, stabilator], grade: B, source: "[PAPER] s II"}
+
+engine:
+  power_100pct_shp: {value: 2828.0, grade: A, source: "[PAPER] l.197, [DOSSIER] s7 (transmission dual-engine limit = 100 % torque at 100 % Nr)"}
+  transmission_limit_pct: {value: 100.0, grade: A, source: "[PAPER] l.197 (takeoff torque P_TO = 100 %)"}
+  aeo_engine_limit_pct: {value: 57.0, grade: E, source: "[DOSSIER] s11 gap 9", why: "per-engine intermediate (30-min) rating; 2 x 57 % > 100 %, so the transmission limits AEO at SL ISA"}
+  oei_contingency_pct: {value: 61.0, grade: A, source: "[PAPER] l.197 (P_OEI = 61 % = 1725 shp at SL ISA)"}
+  oei_contingency_duration_s: {value: 150.0, grade: A, source: "[PAPER] l.163 (2.5 min)"}
+  oei_30min_pct: {value: 57.0, grade: E, source: "[DOSSIER] s11 gap 9", why: "~1600 shp, 30-min/2.5-min ratio ~0.92 typical of T700-class ratings"}
+  ground_roll_pct: {value: 50.0, grade: A, source: "[PAPER] l.197 (P_GR = 50 %)", why: "a commanded level, not a rating"}
+  failure_time_constant_s: {value: 0.5, grade: E, source: "[DOSSIER] s7, s11 gap 9", why: "typical turboshaft run-down"}
+  oei_rise_time_constant_s: {value: 0.7, grade: E, source: "[DOSSIER] s11 gap 9", why: "typical surviving-engine response"}
+  accessory_power_shp: {value: 35.0, grade: E, source: "[DOSSIER] s8", why: "dossier hover-power arithmetic uses +35 hp accessories; no AH-64 figure seen"}
+  transmission_efficiency: {value: 0.97, grade: E, source: "estimate", why: "main, intermediate and TR gearboxes"}
+  lapse_temperature_exponent: {value: 0.5, grade: E, source: "estimate", why: "P_avail = P_SL delta theta^-m; m = 0.5 is the corrected-flow form; TM 1-1520-238-10 ch.7 charts not digitised"}
+  over_torque_tolerance_pct: {value: 0.1, grade: E, source: "numerical", why: "shortfall below which no over-torque is flagged"}

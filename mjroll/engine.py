@@ -1,0 +1,301 @@
+"""Engines and drive train: torque available, ratings, limits, engine failure.
+
+Role
+----
+The pilot commands torque through the collective (the paper's vertical channel tracks P_GR,
+P_TO, P_OEI). This model does not follow a torque command: it says what torque is
+**available** and enforces the limits. Each step it takes the power the rotors need, adds the
+drive-train losses and accessories, and delivers ``min(required, available)``. Rotor speed is
+held at 100 % Nr (constant Omega) in this version: when the requirement exceeds what is
+available the real rotor would droop; here the shortfall is flagged as **over-torque**
+(``over_torque``, ``over_torque_time``, ``max_shortfall_pct``) so the simulation can end with an
+'over-torque' outcome.
+
+Torque scale [PAPER l.197; DOSSIER s7, s11 gap 9]
+-------------------------------------------------
+Torque percent is total engine torque on the paper's main-transmission scale: 100 % = 2828 shp
+at 100 % Nr (the dual-engine transmission limit); 61 % = 1725 shp is the one-engine contingency
+rating at SL ISA. ``torque_pct = 100 P / (P_100 * Nr/100)``; at 100 % Nr torque and power
+percentages are the same.
+
+Ratings (per engine at SL ISA, torque % of the 2828-shp scale)
+---------------------------------------------------------------
+- AEO per engine: 57 % (the intermediate / 30-min rating, E) -> 114 % for two engines, so the
+  transmission limit (takeoff rating, 100 %) caps AEO at SL ISA.
+- OEI contingency (2.5-min): 61 %, usable for at most 150 s of contingency time, then the
+  30-min OEI rating (57 %, E). Contingency time counts while the surviving engine delivers more
+  than the 30-min rating; when it reaches 150 s the limit drops to the 30-min rating at once.
+- Ground roll: a commanded torque level (50 % in the paper), not a rating; stored here so the
+  pilot can read it (``rating_torque_pct('ground_roll')``).
+
+Lapse with ambient conditions (E)
+---------------------------------
+``P_avail = P_SL * delta * theta**(-m)``, delta = p/p0, theta = T/T0, m = 0.5 by default
+(the brief's ``P_SL (p/p0) sqrt(T0/T)``). Monotone: falls with pressure altitude and with
+temperature at constant pressure (along ISA it goes as theta**(5.256 - m)); equals the rating
+at SL ISA. The transmission limit (100 %) caps the AEO total; it is not lapsed.
+
+Engine failure (E)
+------------------
+``fail_engine(i)``: from the moment of failure the failed engine's output decays from its last
+delivered share with tau_f = 0.5 s; the surviving engine's available power rises from its last
+delivered share to its OEI limit with tau_s = 0.7 s (first order, exact exponential update,
+stable for any dt). Before the failure both engines share the load equally and their available
+power sits at the (lapsed) AEO limit without lag (fast governor).
+
+Required power
+--------------
+``P_req = (P_main_rotor + P_tail_rotor) / eta_transmission + P_accessories``
+(eta = 0.97, accessories 35 shp, E). The rotor powers are shaft powers at constant Omega
+(torque x Omega). ``rotor_power_delivered = (P_delivered - P_acc) * eta``.
+
+Limitations
+-----------
+No Nr droop or governor dynamics; no TGT/Ng limits; no single-engine transmission input limit;
+no engine-inlet anti-ice or deterioration factor; the lapse law is a simple fit, not the TM
+torque-available charts (TM 1-1520-238-10 ch. 7, not digitised).
+
+Symbols: P [W], Q torque [N m], Omega [rad/s], delta, theta [-], tau [s], eta [-].
+
+References: [PAPER] roll_on_takeoff_paper.md (ratings, torque scale); [DOSSIER] apache_data.md
+s7, s11 gap 9; 14 CFR 1.1 (rated 2.5-min and 30-min OEI power).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from mjroll.units import HP
+
+P0_SL = 101325.0     # [Pa] ISA sea-level pressure
+T0_SL = 288.15       # [K] ISA sea-level temperature
+POWER_100PCT_SHP = 2828.0   # [shp] 100 % torque at 100 % Nr [PAPER]
+POWER_100PCT = POWER_100PCT_SHP * HP   # [W]
+
+NO_FAILURE = -1
+
+
+def torque_pct_to_power(torque_pct: float, rotor_speed_pct: float = 100.0,
+                        power_100pct: float = POWER_100PCT) -> float:
+    """Power [W] for a torque [% of the 2828-shp scale] at rotor speed [% Nr]."""
+    return torque_pct * 0.01 * power_100pct * rotor_speed_pct * 0.01
+
+
+def power_to_torque_pct(power: float, rotor_speed_pct: float = 100.0,
+                        power_100pct: float = POWER_100PCT) -> float:
+    """Torque [%] for a power [W] at rotor speed [% Nr]."""
+    return 100.0 * power / (power_100pct * rotor_speed_pct * 0.01)
+
+
+def lapse_factor(pressure: float, temperature: float, temperature_exponent: float = 0.5) -> float:
+    """Available-power lapse delta * theta**(-m) [-] for ambient pressure [Pa] and temperature [K]."""
+    return (pressure / P0_SL) * (temperature / T0_SL) ** (-temperature_exponent)
+
+
+@dataclass(frozen=True)
+class EngineParams:
+    """Engine and drive-train parameters (SI, torque in % of the 2828-shp scale).
+
+    Attributes
+    ----------
+    power_100pct : power at 100 % torque and 100 % Nr [W] (2828 shp, A).
+    transmission_limit_pct : AEO total limit = takeoff rating [%] (100, A).
+    aeo_engine_limit_pct : per-engine AEO limit at SL ISA [%] (57, E).
+    oei_contingency_pct : one-engine contingency (2.5-min) rating at SL ISA [%] (61, A).
+    oei_contingency_duration : contingency time allowed [s] (150, A).
+    oei_30min_pct : 30-min OEI rating at SL ISA [%] (57, E).
+    ground_roll_pct : commanded ground-roll torque [%] (50, A for the paper's case).
+    failure_time_constant : failed-engine torque decay tau [s] (0.5, E).
+    oei_rise_time_constant : surviving-engine rise tau [s] (0.7, E).
+    accessory_power : accessories [W] (35 shp, E).
+    transmission_efficiency : [-] (0.97, E).
+    lapse_temperature_exponent : m in delta * theta**(-m) [-] (0.5, E).
+    over_torque_tolerance_pct : shortfall below which no over-torque is flagged [%] (0.1, E).
+    """
+
+    power_100pct: float = POWER_100PCT
+    transmission_limit_pct: float = 100.0
+    aeo_engine_limit_pct: float = 57.0
+    oei_contingency_pct: float = 61.0
+    oei_contingency_duration: float = 150.0
+    oei_30min_pct: float = 57.0
+    ground_roll_pct: float = 50.0
+    failure_time_constant: float = 0.5
+    oei_rise_time_constant: float = 0.7
+    accessory_power: float = 35.0 * HP
+    transmission_efficiency: float = 0.97
+    lapse_temperature_exponent: float = 0.5
+    over_torque_tolerance_pct: float = 0.1
+
+    def __post_init__(self):
+        if not 0.0 < self.transmission_efficiency <= 1.0:
+            raise ValueError("transmission_efficiency must be in (0, 1]")
+        if self.failure_time_constant <= 0.0 or self.oei_rise_time_constant <= 0.0:
+            raise ValueError("time constants must be > 0")
+        if self.oei_30min_pct > self.oei_contingency_pct:
+            raise ValueError("oei_30min_pct must not exceed oei_contingency_pct")
+
+
+class Engine:
+    """Two-engine power plant with ratings, lapse, failure and over-torque bookkeeping.
+
+    Use: ``eng = Engine(EngineParams(), pressure, temperature)``; each step
+    ``eng.step(dt, main_rotor_power, tail_rotor_power)``, then read ``eng.torque_pct``,
+    ``eng.torque_available_pct``, ``eng.over_torque``, ``eng.contingency_time_used``.
+    ``eng.fail_engine(0)`` at the failure event. ``step`` allocates no arrays.
+    """
+
+    __slots__ = (
+        "params", "lapse", "_p100", "_aeo_engine_limit", "_cont_limit", "_oei30_limit",
+        "_trans_limit", "_tol",
+        "time", "failed_engine", "time_since_failure", "failed_output", "survivor_available",
+        "engine_share", "contingency_time_used", "contingency_expired",
+        "power_required", "power_available", "power_delivered", "rotor_power_delivered",
+        "over_torque", "over_torque_time", "max_shortfall_pct",
+    )
+
+    def __init__(self, params: EngineParams = EngineParams(), pressure: float = P0_SL,
+                 temperature: float = T0_SL):
+        self.params = params
+        self._p100 = params.power_100pct
+        self._trans_limit = params.transmission_limit_pct * 0.01 * self._p100
+        self._tol = params.over_torque_tolerance_pct * 0.01 * self._p100
+        self.set_ambient(pressure, temperature)
+        self.reset()
+
+    # -- setup ----------------------------------------------------------------------------
+    def set_ambient(self, pressure: float, temperature: float) -> None:
+        """Set ambient static pressure [Pa] and temperature [K] (recomputes the lapsed limits)."""
+        p = self.params
+        self.lapse = lapse_factor(pressure, temperature, p.lapse_temperature_exponent)
+        self._aeo_engine_limit = p.aeo_engine_limit_pct * 0.01 * self._p100 * self.lapse
+        self._cont_limit = p.oei_contingency_pct * 0.01 * self._p100 * self.lapse
+        self._oei30_limit = p.oei_30min_pct * 0.01 * self._p100 * self.lapse
+
+    def reset(self) -> None:
+        """Both engines healthy, timers and flags cleared."""
+        self.time = 0.0
+        self.failed_engine = NO_FAILURE
+        self.time_since_failure = 0.0
+        self.failed_output = 0.0
+        self.survivor_available = 0.0
+        self.engine_share = 0.0
+        self.contingency_time_used = 0.0
+        self.contingency_expired = False
+        self.power_required = 0.0
+        self.power_available = self._aeo_available()
+        self.power_delivered = 0.0
+        self.rotor_power_delivered = 0.0
+        self.over_torque = False
+        self.over_torque_time = 0.0
+        self.max_shortfall_pct = 0.0
+
+    def _aeo_available(self) -> float:
+        return min(2.0 * self._aeo_engine_limit, self._trans_limit)
+
+    def _oei_limit(self) -> float:
+        return self._oei30_limit if self.contingency_expired else self._cont_limit
+
+    # -- ratings for the pilot ---------------------------------------------------------------
+    def rating_torque_pct(self, rating: str) -> float:
+        """Torque [%] of a rating at the current ambient conditions.
+
+        ``'takeoff'`` (AEO: min(2 x engine, transmission)), ``'oei_contingency'``,
+        ``'oei_30min'``, ``'ground_roll'`` (the commanded level, capped by takeoff).
+        """
+        if rating == "takeoff":
+            return power_to_torque_pct(self._aeo_available(), power_100pct=self._p100)
+        if rating == "oei_contingency":
+            return power_to_torque_pct(min(self._cont_limit, self._trans_limit), power_100pct=self._p100)
+        if rating == "oei_30min":
+            return power_to_torque_pct(min(self._oei30_limit, self._trans_limit), power_100pct=self._p100)
+        if rating == "ground_roll":
+            return min(self.params.ground_roll_pct, self.rating_torque_pct("takeoff"))
+        raise ValueError(f"unknown rating {rating!r}; allowed: takeoff, oei_contingency, "
+                         "oei_30min, ground_roll")
+
+    # -- events and stepping -----------------------------------------------------------------
+    def fail_engine(self, index: int = 0) -> None:
+        """Fail engine ``index`` (0 or 1) now. A second call is ignored (no double failure)."""
+        if index not in (0, 1):
+            raise ValueError("engine index must be 0 or 1")
+        if self.failed_engine != NO_FAILURE:
+            return
+        self.failed_engine = index
+        self.time_since_failure = 0.0
+        self.failed_output = self.engine_share
+        self.survivor_available = self.engine_share
+
+    def step(self, dt: float, main_rotor_power: float, tail_rotor_power: float) -> None:
+        """Advance by ``dt`` [s] with the rotor shaft powers [W] needed this step.
+
+        Updates ``power_required``, ``power_available``, ``power_delivered`` [W], the torque
+        percentages, ``over_torque`` and the contingency timer.
+        """
+        p = self.params
+        self.time += dt
+        req = (main_rotor_power + tail_rotor_power) / p.transmission_efficiency + p.accessory_power
+        if req < 0.0:
+            req = 0.0  # autorotative rotor: the sprag clutches free-wheel; no negative engine power
+        self.power_required = req
+        if self.failed_engine == NO_FAILURE:
+            avail = self._aeo_available()
+            delivered = req if req < avail else avail
+            self.engine_share = 0.5 * delivered
+        else:
+            self.time_since_failure += dt
+            self.failed_output *= math.exp(-dt / p.failure_time_constant)
+            limit = self._oei_limit()
+            sa = self.survivor_available
+            sa += (limit - sa) * (1.0 - math.exp(-dt / p.oei_rise_time_constant))
+            if sa > limit:
+                sa = limit
+            self.survivor_available = sa
+            avail = self.failed_output + sa
+            if avail > self._trans_limit:
+                avail = self._trans_limit
+            delivered = req if req < avail else avail
+            survivor_out = delivered - self.failed_output
+            if survivor_out < 0.0:
+                survivor_out = 0.0
+            self.engine_share = survivor_out
+            if survivor_out > self._oei30_limit * (1.0 + 1e-9) and not self.contingency_expired:
+                self.contingency_time_used += dt
+                if self.contingency_time_used >= p.oei_contingency_duration:
+                    self.contingency_time_used = p.oei_contingency_duration
+                    self.contingency_expired = True
+                    if self.survivor_available > self._oei30_limit:
+                        self.survivor_available = self._oei30_limit
+        self.power_available = avail
+        self.power_delivered = delivered
+        self.rotor_power_delivered = max(0.0, (delivered - p.accessory_power) * p.transmission_efficiency)
+        shortfall = req - avail
+        self.over_torque = shortfall > self._tol
+        if self.over_torque:
+            self.over_torque_time += dt
+        if shortfall > 0.0:
+            s_pct = 100.0 * shortfall / self._p100
+            if s_pct > self.max_shortfall_pct:
+                self.max_shortfall_pct = s_pct
+
+    # -- readouts (torque at 100 % Nr) ---------------------------------------------------------
+    @property
+    def torque_pct(self) -> float:
+        """Delivered total torque [%] (the cockpit/transmission torque of the paper)."""
+        return 100.0 * self.power_delivered / self._p100
+
+    @property
+    def torque_required_pct(self) -> float:
+        """Required total torque [%]."""
+        return 100.0 * self.power_required / self._p100
+
+    @property
+    def torque_available_pct(self) -> float:
+        """Available total torque [%]."""
+        return 100.0 * self.power_available / self._p100
+
+    @property
+    def contingency_time_exceeded(self) -> bool:
+        """True if more contingency time was used than allowed (for the 2.5-min check)."""
+        return self.contingency_time_used > self.params.oei_contingency_duration + 1e-9
