@@ -1,0 +1,66 @@
+"""Data flows one way: a module imports only from its own layer or lower ones.
+
+Layers as in shared/conventions.md ("The shape of the house"); mujoco may be imported only by
+the vehicle layer and above (force models never import it).
+"""
+
+import ast
+from pathlib import Path
+
+import mjroll
+
+LAYERS = {
+    "units": 1, "frames": 1, "_jit": 1,
+    "atmosphere": 2,
+    "config": 3, "types": 3,
+    "rotor": 4, "aero": 4, "gear": 4, "engine": 4, "forces": 4,
+    "vehicle": 5,
+    "sim": 6,
+    "phases": 7, "metrics": 7, "trim": 7,
+    "optimize": 8, "sweep": 8, "render": 8, "plots": 8, "cli": 8, "__main__": 8,
+}
+MUJOCO_FROM_LAYER = 5
+
+
+def _imports(path: Path) -> set[str]:
+    tree = ast.parse(path.read_text())
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            names.add(node.module)
+            if node.module == "mjroll":
+                names.update(f"mjroll.{alias.name}" for alias in node.names)
+    return names
+
+
+def test_every_module_has_a_layer():
+    package = Path(mjroll.__file__).parent
+    for path in package.glob("*.py"):
+        if path.stem != "__init__":
+            assert path.stem in LAYERS, f"mjroll/{path.name} has no layer in this test"
+
+
+def test_imports_go_down_the_layers():
+    package = Path(mjroll.__file__).parent
+    for path in package.glob("*.py"):
+        if path.stem == "__init__":
+            continue
+        layer = LAYERS[path.stem]
+        for name in _imports(path):
+            if name.startswith("mjroll."):
+                target = name.split(".")[1]
+                assert LAYERS[target] <= layer, f"{path.stem} (layer {layer}) imports {target} ({LAYERS[target]})"
+            if name.split(".")[0] == "mujoco":
+                assert layer >= MUJOCO_FROM_LAYER, f"{path.stem} imports mujoco below the vehicle layer"
+
+
+def test_controllers_import_only_config_and_types():
+    package = Path(mjroll.__file__).parent.parent / "controllers"
+    if not package.is_dir():  # installed wheel: controllers sits beside mjroll in site-packages
+        return
+    for path in package.glob("*.py"):
+        for name in _imports(path):
+            if name.startswith("mjroll"):
+                assert name in ("mjroll", "mjroll.config", "mjroll.types", "mjroll.units"), (path.name, name)
