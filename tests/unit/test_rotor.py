@@ -1,0 +1,270 @@
+"""Rotor model checks: closed form vs brute-force quadrature, momentum limits, ground effect,
+inflow robustness, AH-64A hover sanity, jit vs plain Python.
+
+The brute-force reference is tests/unit/rotor_reference.py (same blade equations, integrated
+numerically; it never calls mjroll.rotor). AH-64A numbers: [DOSSIER] s2 (shared/reference/
+apache_data.md).
+"""
+
+import math
+import pathlib
+import sys
+from dataclasses import asdict
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from mjroll import rotor
+from mjroll.rotor import RotorParams, ground_effect_factor, rotor_loads
+
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+from rotor_reference import Reference  # noqa: E402
+
+D = math.radians
+MAIN = RotorParams(radius=7.315, chord=0.533, n_blades=4, hinge_offset=0.255, twist=D(-9.0),
+                   lift_slope=5.73, delta0=0.009, delta2=0.3, tip_loss=0.97, root_cutout=1.15,
+                   flap_inertia=1150.0, flap_mass_moment=253.0, blade_mass=72.1,
+                   omega_nominal=30.26)
+TAIL = RotorParams(radius=1.402, chord=0.253, n_blades=4, twist=D(-8.0), lift_slope=5.73,
+                   delta0=0.009, flap_inertia=3.4, flap_mass_moment=3.6, blade_mass=5.13,
+                   delta3=D(40.0), omega_nominal=146.9)
+VT = 30.26 * 7.315
+
+VARIANTS = {
+    "main_e035": MAIN,
+    "main_e0": MAIN.replace(hinge_offset=0.0, root_cutout=0.0, tip_loss=1.0),
+    "main_delta3": MAIN.replace(delta3=D(30.0)),
+    "main_spring_damper": MAIN.replace(flap_spring=2.0e5, flap_damper=3.0e3),
+    "tail_delta3": TAIL,
+}
+
+# (mu, direction [deg], theta0 [deg], lambda_i, lambda_c, A1 [deg], B1 [deg], p, q [rad/s])
+STATES = [
+    (0.0, 0.0, 12.0, 0.06, 0.0, 0.0, 0.0, 0.0, 0.0),
+    (0.0, 0.0, 20.0, 0.08, 0.02, 1.0, -2.0, 0.3, -0.2),
+    (0.1, 0.0, 5.0, 0.02, -0.03, 0.0, 2.0, -0.1, 0.3),
+    (0.1, 30.0, 15.0, 0.04, 0.0, -2.0, 3.0, 0.3, 0.3),
+    (0.2, 0.0, 10.0, -0.02, 0.03, 2.0, 4.0, 0.0, -0.3),
+    (0.2, -150.0, 18.0, 0.05, -0.02, -3.0, -1.0, -0.3, 0.1),
+    (0.35, 0.0, 8.0, 0.01, -0.08, 1.0, 6.0, 0.2, 0.0),
+    (0.35, 10.0, 14.0, 0.1, -0.1, 0.0, 4.0, -0.2, -0.2),
+]
+
+
+def _state_dict(prm, s):
+    mu, direction, th0, li, lc, a1c, b1c, p, q = s
+    vt = prm.omega_nominal * prm.radius
+    return dict(u=mu * vt * math.cos(D(direction)), v=mu * vt * math.sin(D(direction)),
+                w=lc * vt, p=p, q=q, r=0.0, theta0=D(th0), a1c=D(a1c), b1c=D(b1c),
+                rho=1.225, omega=prm.omega_nominal, lambda_i=li)
+
+
+def _closed(prm, sd, **kw):
+    return rotor_loads(prm, u=sd["u"], v=sd["v"], w=sd["w"], p=sd["p"], q=sd["q"], r=sd["r"],
+                       theta0=sd["theta0"], cyclic_a1=sd["a1c"], cyclic_b1=sd["b1c"],
+                       rho=sd["rho"], omega=sd["omega"], **kw)
+
+
+@pytest.mark.parametrize("variant", list(VARIANTS))
+@pytest.mark.parametrize("state", STATES, ids=[f"s{i}" for i in range(len(STATES))])
+def test_closed_form_matches_brute_force(variant, state):
+    prm = VARIANTS[variant]
+    sd = _state_dict(prm, state)
+    ref = Reference(asdict(prm)).loads(sd)
+    cf = _closed(prm, sd, fixed_lambda_i=sd["lambda_i"])
+    thrust_scale = max(abs(ref["fz"]), 0.002 * 1.225 * prm.disc_area * (prm.omega_nominal *
+                                                                          prm.radius) ** 2)
+    assert abs(cf.thrust - ref["fz"]) <= 0.01 * thrust_scale
+    assert abs(cf.torque - ref["torque"]) <= 0.02 * abs(ref["torque"])
+    for k in ("a0", "a1", "b1"):
+        assert abs(getattr(cf, k) - ref[k]) <= D(0.05), k
+    inplane = math.hypot(ref["fx"], ref["fy"])
+    for k in ("fx", "fy"):
+        assert abs(getattr(cf, k) - ref[k]) <= 0.03 * inplane + 0.002 * thrust_scale, k
+    mscale = 0.002 * thrust_scale * prm.radius
+    for k in ("mx", "my"):
+        assert abs(getattr(cf, k) - ref[k]) <= 0.05 * abs(ref[k]) + mscale, k
+    assert abs(cf.mz - ref["mz"]) <= 0.02 * abs(ref["mz"]) + mscale
+
+
+@pytest.mark.parametrize("u,w,zr", [(0.0, 0.0, None), (30.0, 2.0, None), (10.0, 0.0, 0.6)])
+def test_inflow_solution_matches_reference(u, w, zr):
+    prm = MAIN
+    sd = dict(u=u, v=0.0, w=w, p=0.0, q=0.0, r=0.0, theta0=D(17.0), a1c=0.0, b1c=D(1.0),
+              rho=1.225, omega=30.26, lambda_i=0.0)
+    ref = Reference(asdict(prm))
+    lam_ref = ref.solve_inflow(sd, z_over_r=zr)
+    hub = 1e9 if zr is None else zr * prm.radius
+    cf = _closed(prm, sd, hub_height=hub)
+    assert cf.lambda_i == pytest.approx(lam_ref, rel=2e-4)
+    sd["lambda_i"] = lam_ref
+    assert cf.thrust == pytest.approx(ref.loads(sd)["fz"], rel=1e-3)
+
+
+def test_hover_momentum_limits():
+    prm = MAIN.replace(hinge_offset=0.0, root_cutout=0.0, tip_loss=1.0, delta2=0.0)
+    rho = 1.225
+    area = prm.disc_area
+    for th in (8.0, 14.0, 20.0):
+        r = rotor_loads(prm, theta0=D(th), rho=rho)
+        vi_mom = math.sqrt(r.thrust / (2 * rho * area))
+        assert r.v_i == pytest.approx(vi_mom, rel=0.01)
+        assert r.thrust * r.v_i == pytest.approx(r.thrust**1.5 / math.sqrt(2 * rho * area),
+                                                 rel=0.02)
+        # hover: no cyclic flapping, no in-plane force, no hub moment
+        assert abs(r.a1) < 1e-12 and abs(r.b1) < 1e-12
+        assert abs(r.h_force) < 1e-6 * r.thrust and abs(r.mx) < 1e-6 * r.thrust
+
+
+@pytest.mark.parametrize("zr", [0.5, 1.0, 2.0])
+def test_ground_effect_factor_matches_cheeseman_bennett(zr):
+    published_hover = 1.0 - (1.0 / (4.0 * zr)) ** 2
+    assert ground_effect_factor(zr) == pytest.approx(published_hover, rel=0.01)
+    for v_over_vi in (0.5, 1.0, 2.0):
+        published = 1.0 - (1.0 / (4.0 * zr)) ** 2 / (1.0 + v_over_vi**2)
+        assert ground_effect_factor(zr, v_over_vi) == pytest.approx(published, rel=0.01)
+
+
+def test_ground_effect_limits_and_equilibrium():
+    assert ground_effect_factor(1e6) == pytest.approx(1.0, abs=1e-12)
+    assert ground_effect_factor(50.0) == pytest.approx(1.0, abs=1e-4)
+    assert ground_effect_factor(0.01) == ground_effect_factor(rotor.GE_Z_OVER_R_MIN_DEFAULT)
+    th = D(17.0)
+    oge = rotor_loads(MAIN, theta0=th)
+    ige = rotor_loads(MAIN, theta0=th, hub_height=0.55 * MAIN.radius)
+    assert ige.thrust > 1.03 * oge.thrust and ige.v_i < oge.v_i
+    far = rotor_loads(MAIN, theta0=th, hub_height=200 * MAIN.radius)
+    assert far.thrust == pytest.approx(oge.thrust, rel=1e-5)
+    # equilibrium solve: same answer for any warm start and on repeated calls
+    results = [rotor_loads(MAIN, theta0=th, hub_height=0.55 * MAIN.radius,
+                           lambda_i_guess=g).thrust for g in (0.0, 0.03, 0.2, -0.1, 0.05)]
+    assert max(results) - min(results) <= 1e-9 * results[0]
+    # reported K_G is the published factor at the converged v_i
+    kg = ground_effect_factor(0.55, 0.0)
+    assert ige.k_g == pytest.approx(kg, rel=1e-9)
+    fwd = rotor_loads(MAIN, u=10.0, theta0=th, hub_height=0.55 * MAIN.radius)
+    assert fwd.k_g == pytest.approx(ground_effect_factor(0.55, 10.0 / fwd.v_i), rel=1e-9)
+
+
+def _grid_cases():
+    vh = 15.0
+    for w in (-3 * vh, -2 * vh, -1.5 * vh, -vh, -0.5 * vh, 0.0, 10.0):
+        for u in (0.0, 5.0, 20.0, 0.5 * VT):
+            for th in (0.0, 8.0, 20.0, -6.0):
+                for hub in (1e9, 0.05 * 7.315, 3.9):
+                    yield u, w, th, hub
+
+
+def test_inflow_converges_everywhere():
+    out = np.zeros(rotor.OUT_SIZE)
+    prm = MAIN.to_array()
+    for u, w, th, hub in _grid_cases():
+        rotor.rotor_kernel(prm, u, 0.0, w, 0.1, -0.1, 0.0, D(th), 0.0, D(2.0), 1.225, 30.26,
+                           hub, 0.0, out)
+        assert np.all(np.isfinite(out)), (u, w, th, hub)
+        assert out[rotor.OUT_N_ITER] <= rotor.INFLOW_MAX_ITER + 61
+        lam_i = out[rotor.OUT_LAMBDA_I]
+        # residual of the momentum equation at the returned root
+        mu2 = (u / VT) ** 2
+        lam = w / VT + lam_i
+        resid = lam_i - out[rotor.OUT_KG] * out[rotor.OUT_CT] / (
+            2 * math.sqrt(mu2 + lam**2 + 1e-14))
+        assert abs(resid) < 1e-8, (u, w, th, hub, resid)
+
+
+def test_vortex_ring_value_is_documented_branch():
+    prm = MAIN.replace(hinge_offset=0.0, root_cutout=0.0, tip_loss=1.0)
+    hover = rotor_loads(prm, theta0=D(16.0))
+    vh = hover.v_i
+    r = rotor_loads(prm, theta0=D(16.0), w=-1.5 * vh)
+    # normal-working-state branch continued into descent (at the new thrust)
+    vh_new = math.sqrt(r.thrust / (2 * 1.225 * prm.disc_area))
+    x = -1.5 * vh / vh_new
+    assert r.v_i / vh_new == pytest.approx(-x / 2 + math.sqrt(x * x / 4 + 1), rel=1e-6)
+
+
+def test_negative_thrust_mirrors():
+    r = rotor_loads(MAIN, theta0=D(-8.0))
+    assert r.thrust < 0 and r.lambda_i < 0 and math.isfinite(r.power)
+
+
+@settings(max_examples=150, deadline=None)
+@given(u=st.floats(-80, 80), v=st.floats(-40, 40), w=st.floats(-40, 20),
+       p=st.floats(-0.5, 0.5), q=st.floats(-0.5, 0.5), r=st.floats(-0.5, 0.5),
+       th=st.floats(-10, 25), a1c=st.floats(-8, 8), b1c=st.floats(-12, 12),
+       rho=st.floats(0.6, 1.4), om=st.floats(20.0, 34.0), hub=st.floats(0.0, 100.0),
+       guess=st.floats(-1.0, 1.0), tail=st.booleans())
+def test_random_inputs_give_finite_outputs(u, v, w, p, q, r, th, a1c, b1c, rho, om, hub, guess,
+                                           tail):
+    prm = (TAIL if tail else MAIN).to_array()
+    omega = om * (146.9 / 30.26 if tail else 1.0)
+    out = np.zeros(rotor.OUT_SIZE)
+    rotor.rotor_kernel(prm, u, v, w, p, q, r, D(th), D(a1c), D(b1c), rho, omega, hub, guess, out)
+    assert np.all(np.isfinite(out))
+
+
+def test_ah64a_hover_sanity():
+    """21,000 lb (93,413 N) hover OGE at sea level: collective and power plausible."""
+    from scipy.optimize import brentq
+
+    weight = 93413.0
+    th = brentq(lambda t: rotor_loads(MAIN, theta0=t).thrust - weight, D(5), D(35))
+    r = rotor_loads(MAIN, theta0=th)
+    th75 = math.degrees(th + 0.75 * MAIN.twist)
+    # uniform momentum inflow (kappa = 1): ideal 1.41 MW + profile ~0.3 MW
+    assert 10.0 < th75 < 16.0
+    assert 1.5e6 < r.power < 2.4e6
+    assert r.v_i == pytest.approx(math.sqrt(weight / (2 * 1.225 * MAIN.disc_area)), rel=0.01)
+    assert D(3.0) < r.a0 < D(8.0)
+
+
+def test_sign_conventions():
+    # positive B1 tilts the disc forward (a1 < 0); forward flight tilts it back (a1 > 0)
+    assert rotor_loads(MAIN, theta0=D(15), cyclic_b1=D(3), fixed_lambda_i=0.05).a1 < 0
+    fwd = rotor_loads(MAIN, u=30.0, theta0=D(15))
+    assert fwd.a1 > 0 and fwd.h_force > 0 and fwd.fx < 0
+    # disc tilted back -> hub moment tilts the shaft back (negative My about y_s)
+    assert fwd.my < 0
+    # positive A1 tilts the disc toward -y_s: b1 > 0
+    assert rotor_loads(MAIN, theta0=D(15), cyclic_a1=D(3), fixed_lambda_i=0.05).b1 > 0
+    # power absorbed, reaction torque opposes rotation
+    assert fwd.torque > 0 and fwd.mz < 0 and fwd.power == pytest.approx(fwd.torque * 30.26)
+
+
+def test_jit_and_plain_agree():
+    kern = rotor.rotor_eval
+    plain = getattr(kern, "py_func", kern)
+    args = dict(u=25.0, v=-4.0, w=1.0, p=0.1, q=-0.2, r=0.05, theta0=D(15), cyclic_a1=D(1),
+                cyclic_b1=D(2), hub_height=5.0)
+    a = rotor_loads(MAIN, kernel=kern, **args)
+    b = rotor_loads(MAIN, kernel=plain, **args)
+    np.testing.assert_allclose(np.array(a, float), np.array(b, float), rtol=1e-12, atol=1e-9)
+
+
+def test_params_array_layout_and_validation():
+    arr = MAIN.to_array()
+    assert arr.shape == (rotor.P_SIZE,) and arr.dtype == np.float64
+    assert arr[rotor.P_RADIUS] == 7.315 and arr[rotor.P_DELTA3] == 0.0
+    assert TAIL.to_array()[rotor.P_DELTA3] == pytest.approx(D(40.0))
+    with pytest.raises(ValueError):
+        MAIN.replace(tip_loss=1.2)
+    assert MAIN.lock_number(1.225) == pytest.approx(1.225 * 5.73 * 0.533 * 7.315**4 / 1150)
+
+
+def test_stopped_rotor_gives_zero_loads():
+    r = rotor_loads(MAIN, omega=0.0, theta0=D(10))
+    assert r.thrust == 0.0 and r.torque == 0.0 and r.k_g == 1.0
+
+
+def test_tail_rotor_fin_correction():
+    area = TAIL.disc_area
+    t, pw, k = rotor.tail_rotor_fin_correction(10000.0, 2e5, 20.0, 0.0, 2.0, area, True)
+    assert t == pytest.approx(10000.0 * (1 - 0.25 * 2.0 / area))
+    assert pw == pytest.approx(2e5) and k == pytest.approx(1.0)
+    t2, _, k2 = rotor.tail_rotor_fin_correction(10000.0, 2e5, 20.0, 0.0, 2.0, area, False)
+    assert t2 < t and k2 == pytest.approx(2.0)
+    # fades in edgewise flow
+    t3, _, k3 = rotor.tail_rotor_fin_correction(10000.0, 2e5, 5.0, 60.0, 2.0, area, False)
+    assert t3 > 0.99 * 10000.0 and k3 < 0.02
