@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from mjroll import units
+from mjroll.frames import aero_rates, euler_from_quat
 from mjroll.vehicle import WHEELS, SimulationError, Vehicle
 
 # --------------------------------------------------------------------------- channels
@@ -138,14 +139,8 @@ class Recorder:
         row[3] = q[2]
         row[4] = math.hypot(v[0], v[1])
         row[5] = v[2]
-        w, x, y, z = q[3], q[4], q[5], q[6]
-        r20 = 2 * (x * z - w * y)
-        row[6] = math.atan2(2 * (y * z + w * x), 1 - 2 * (x * x + y * y))
-        row[7] = math.asin(max(-1.0, min(1.0, r20)))
-        row[8] = -math.atan2(2 * (x * y + w * z), 1 - 2 * (y * y + z * z))
-        row[9] = v[3]
-        row[10] = -v[4]
-        row[11] = -v[5]
+        row[6:9] = euler_from_quat(q[3:7])
+        row[9:12] = aero_rates(v[3:6])
         row[12:15] = vehicle.wheel_heights()
         row[15:18] = d.sensordata[vehicle._touch_adr]
         row[18:21] = vehicle.strut_strokes()

@@ -37,7 +37,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from mjroll import units
+from mjroll.frames import euler_from_quat, quat_to_matrix
 
 WHEELS = ("left", "right", "tail")
 """Wheel names, in the order of every per-wheel array returned by :class:`Vehicle`."""
@@ -270,8 +270,6 @@ class Vehicle:
 
     def rotation(self) -> np.ndarray:
         """Body->world rotation matrix, computed from qpos (never stale)."""
-        from mjroll.frames import quat_to_matrix
-
         return quat_to_matrix(self.quaternion())
 
     def cg_position_world(self) -> np.ndarray:
@@ -295,8 +293,6 @@ class Vehicle:
 
     def attitude(self) -> tuple[float, float, float]:
         """Aerospace (roll, pitch, yaw) [rad]: right wing down, nose up, nose right > 0."""
-        from mjroll.frames import euler_from_quat
-
         return euler_from_quat(self.quaternion())
 
     def system_cg_world(self) -> np.ndarray:
@@ -440,8 +436,3 @@ class Vehicle:
         self.check()
         if not (np.all(np.isfinite(self.data.qpos)) and np.all(np.isfinite(self.data.qvel))):
             raise SimulationError("non_finite", "non-finite entries in qpos/qvel", self.data.time)
-
-
-def weight_from_mass(mass: float) -> float:
-    """Weight [N] of a mass [kg] at standard gravity."""
-    return mass * units.G0

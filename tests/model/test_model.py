@@ -66,7 +66,6 @@ def test_visual_geoms_do_not_touch_the_physics(vehicle):
 def test_set_gross_mass_changes_weight_only_through_the_fuselage():
     v = Vehicle(gross_mass=18000 * units.LB)
     assert v.gross_mass == pytest.approx(18000 * units.LB)
-    mujoco.mj_setConst  # noqa: B018 - documented as deliberately not called
     ratio = (18000 * units.LB - 170.0) / (21000 * units.LB - 170.0)
     base = Vehicle()
     np.testing.assert_allclose(
