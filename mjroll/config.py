@@ -304,6 +304,14 @@ SCHEMA: tuple[KeySpec, ...] = (
        dimension="length", unit="m", low=0, high=2, default=0),
     _K("initial", "speed", "number", "Initial ground speed along the runway.",
        dimension="speed", unit="kt", low=0, high=30, default=0),
+    _K("initial", "airspeed", "number",
+       "Start airborne in the steady level trim at this true airspeed (wings level, heading "
+       "down the runway, at initial.wheel_height) instead of at rest on the gear.",
+       dimension="speed", unit="kt", low=0, high=120, default=None, nullable=True,
+       null_meaning="start on the gear"),
+    _K("initial", "wheel_height", "number",
+       "Wheel height of an airborne start (used with initial.airspeed).",
+       dimension="length", unit="ft", low=1, high=1000, default=100),
     # pilot
     _K("pilot", "controller", "controller",
        "Pilot: 'none' (controls held at their initial values) or 'module.path:ClassName' "
@@ -325,15 +333,22 @@ SCHEMA: tuple[KeySpec, ...] = (
        "Prescribed horizontal force along the runway. Give tow_speed or tow_force.",
        dimension="force", unit="lbf", low=0, high=20000, default=None, kinds=("tow",),
        group="tow"),
-    _K("procedure", "collective", "number", "Main rotor collective pitch held fixed.",
-       dimension="angle", unit="deg", low=0, high=25, default=REQUIRED,
+    _K("procedure", "collective", "number", "Main rotor collective pitch at 0.75 R held fixed.",
+       dimension="angle", unit="deg", low=0, high=25, default=None,
+       nullable=True, null_meaning="the trim value at initial.airspeed (required without it)",
        kinds=("fixed_controls",)),
-    _K("procedure", "longitudinal_cyclic", "number", "Longitudinal cyclic pitch held fixed.",
-       dimension="angle", unit="deg", low=-15, high=15, default=0, kinds=("fixed_controls",)),
-    _K("procedure", "lateral_cyclic", "number", "Lateral cyclic pitch held fixed.",
-       dimension="angle", unit="deg", low=-15, high=15, default=0, kinds=("fixed_controls",)),
-    _K("procedure", "pedal", "number", "Tail-rotor collective pitch held fixed.",
-       dimension="angle", unit="deg", low=-20, high=30, default=0, kinds=("fixed_controls",)),
+    _K("procedure", "longitudinal_cyclic", "number", "Longitudinal cyclic pitch (B1, > 0 disc forward) held fixed.",
+       dimension="angle", unit="deg", low=-15, high=15, default=None,
+       nullable=True, null_meaning="the trim value at initial.airspeed, else 0",
+       kinds=("fixed_controls",)),
+    _K("procedure", "lateral_cyclic", "number", "Lateral cyclic pitch (A1, > 0 disc to starboard) held fixed.",
+       dimension="angle", unit="deg", low=-15, high=15, default=None,
+       nullable=True, null_meaning="the trim value at initial.airspeed, else 0",
+       kinds=("fixed_controls",)),
+    _K("procedure", "pedal", "number", "Tail-rotor collective pitch at 0.75 R held fixed.",
+       dimension="angle", unit="deg", low=-20, high=30, default=None,
+       nullable=True, null_meaning="the trim value at initial.airspeed, else 0",
+       kinds=("fixed_controls",)),
     _K("procedure", "ground_roll_torque", "number",
        "Torque command during the ground roll, P_GR (100 % = 2828 shp at 100 % rotor speed).",
        dimension="torque", unit="pct", low=10, high=130, default=50, kinds=TAKEOFF_KINDS),
@@ -452,6 +467,8 @@ class InitialConfig:
     distance: float = 0.0      # [m] start position along the runway
     drop_height: float = 0.0   # [m] wheel height above the runway at release
     speed: float = 0.0         # [m/s] initial ground speed along the runway
+    airspeed: float | None = None  # [m/s] airborne start in the level trim; None: on the gear
+    wheel_height: float = 100 * units.FT  # [m] wheel height of an airborne start
 
 
 @dataclass(frozen=True)
@@ -860,6 +877,12 @@ def scenario_from_dict(data: Any, source: str = "<string>") -> Scenario:
                                   f"temperature together) must be between {lo_ft} and {hi_ft} ft")
 
     _cross_check_procedure(check, sections["procedure"], written["procedure"], raw_procedure)
+    proc = sections["procedure"]
+    if proc["kind"] == "fixed_controls" and sections["initial"].get("airspeed") is None:
+        if proc.get("collective") is None:
+            check.fail("procedure.collective_deg",
+                       "must be given unless initial.airspeed_kt starts the run in a trim "
+                       "(then the trim value is used)")
 
     objects = {s: _SECTION_CLASSES[s](**sections[s]) for s in SECTIONS}
     return Scenario(name=top["name"], description=top["description"], source=str(source),

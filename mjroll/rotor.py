@@ -210,7 +210,8 @@ P_FLAP_DAMPER = 14
 P_DELTA3 = 15
 P_OMEGA_NOMINAL = 16
 P_GE_MIN_Z_OVER_R = 17
-P_SIZE = 18
+P_INDUCED_FACTOR = 18
+P_SIZE = 19
 
 # ---------------------------------------------------------------------------------------------
 # Output array layout
@@ -286,6 +287,10 @@ class RotorParams:
         Nominal (100 %) rotor speed [rad/s]; informative, the kernel takes omega as input.
     ground_effect_min_z_over_r : float
         Lower clamp on z/R in the ground-effect factor [-] (>= 0.25).
+    induced_power_factor : float
+        kappa [-], 1 to 1.5: the blades see kappa times the momentum-theory induced velocity
+        (an empirical correction for the non-uniform inflow and tip losses of a real rotor;
+        Johnson, *Helicopter Theory*, gives ~1.15). 1 is ideal Glauert inflow.
     """
 
     radius: float
@@ -306,6 +311,7 @@ class RotorParams:
     delta3: float = 0.0
     omega_nominal: float = 30.0
     ground_effect_min_z_over_r: float = GE_Z_OVER_R_MIN_DEFAULT
+    induced_power_factor: float = 1.0
 
     def __post_init__(self):
         if not (self.radius > 0 and self.chord > 0 and self.n_blades >= 1):
@@ -320,6 +326,8 @@ class RotorParams:
             raise ValueError("flap_inertia must be > 0")
         if not (abs(self.delta3) < 1.4):
             raise ValueError("|delta3| must be < 1.4 rad")
+        if not (1.0 <= self.induced_power_factor <= 1.5):
+            raise ValueError("induced_power_factor must be in [1, 1.5]")
         if not (self.ground_effect_min_z_over_r >= 0.25):
             raise ValueError("ground_effect_min_z_over_r must be >= 0.25")
 
@@ -358,6 +366,7 @@ class RotorParams:
         arr[P_DELTA3] = self.delta3
         arr[P_OMEGA_NOMINAL] = self.omega_nominal
         arr[P_GE_MIN_Z_OVER_R] = self.ground_effect_min_z_over_r
+        arr[P_INDUCED_FACTOR] = self.induced_power_factor
         return arr
 
     def replace(self, **changes):
@@ -409,9 +418,14 @@ def ground_effect_factor(z_over_r, v_over_vi=0.0, z_over_r_min=GE_Z_OVER_R_MIN_D
 
 
 @njit
-def _inflow_residual(x, ct0, ct1, lamc, mu2, g):
-    """f(x) and f'(x) of the momentum equation for the mirrored problem (ct0 >= 0)."""
-    lam = lamc + x
+def _inflow_residual(x, ct0, ct1, lamc, mu2, g, kappa):
+    """f(x) and f'(x) of the momentum equation for the mirrored problem (ct0 >= 0).
+
+    ``x`` is the effective induced inflow seen by the blades; the momentum (mass-flow) value
+    is ``x / kappa`` (induced-power factor kappa, 1 = ideal Glauert).
+    """
+    kinv = 1.0 / kappa
+    lam = lamc + x * kinv
     s2 = mu2 + lam * lam + _S_EPS2
     s = math.sqrt(s2)
     den = x * x + mu2
@@ -422,13 +436,13 @@ def _inflow_residual(x, ct0, ct1, lamc, mu2, g):
         kg = 1.0 - g
         dkg = 0.0
     ct = ct0 + ct1 * x
-    gval = kg * ct / (2.0 * s)
-    dg = (dkg * ct + kg * ct1) / (2.0 * s) - kg * ct * lam / (2.0 * s * s2)
+    gval = kappa * kg * ct / (2.0 * s)
+    dg = kappa * ((dkg * ct + kg * ct1) / (2.0 * s) - kg * ct * lam * kinv / (2.0 * s * s2))
     return x - gval, 1.0 - dg, kg
 
 
 @njit
-def _solve_inflow(ct0, ct1, lamc, mu2, g, guess):
+def _solve_inflow(ct0, ct1, lamc, mu2, g, guess, kappa=1.0):
     """Safeguarded Newton/bisection solve of Glauert's equation for lambda_i.
 
     Parameters
@@ -443,6 +457,10 @@ def _solve_inflow(ct0, ct1, lamc, mu2, g, guess):
         Ground-effect strength (R/(4 z))^2 [-], 0 out of ground effect.
     guess : float
         Warm start for lambda_i [-] (any value; used only if inside the bracket).
+    kappa : float
+        Induced-power factor (>= 1): the blades see kappa times the momentum-theory induced
+        velocity (the mass flow keeps the momentum value), so the induced power is kappa
+        times the ideal in hover and in forward flight.
 
     Returns
     -------
@@ -454,19 +472,19 @@ def _solve_inflow(ct0, ct1, lamc, mu2, g, guess):
         ct0 = -ct0
         lamc = -lamc
         guess = -guess
-    x0 = -lamc if lamc < 0.0 else 0.0
-    f0, d0, k0 = _inflow_residual(x0, ct0, ct1, lamc, mu2, g)
+    x0 = -lamc * kappa if lamc < 0.0 else 0.0
+    f0, d0, k0 = _inflow_residual(x0, ct0, ct1, lamc, mu2, g, kappa)
     n_iter = 0
     if f0 == 0.0:
         return sgn * x0, n_iter, k0
     if f0 < 0.0:
         lo = x0
-        hi = x0 + 1.01 * math.sqrt(0.5 * ct0) + 1e-9
-        fh, dh, kh = _inflow_residual(hi, ct0, ct1, lamc, mu2, g)
+        hi = x0 + 1.01 * kappa * math.sqrt(0.5 * ct0) + 1e-9
+        fh, dh, kh = _inflow_residual(hi, ct0, ct1, lamc, mu2, g, kappa)
         while fh <= 0.0 and n_iter < 60:  # only if ct1 > 0, which should not happen
             lo = hi
             hi = 2.0 * hi + 1e-6
-            fh, dh, kh = _inflow_residual(hi, ct0, ct1, lamc, mu2, g)
+            fh, dh, kh = _inflow_residual(hi, ct0, ct1, lamc, mu2, g, kappa)
             n_iter += 1
     else:
         lo = 0.0
@@ -478,7 +496,7 @@ def _solve_inflow(ct0, ct1, lamc, mu2, g, guess):
     kg = k0
     for _ in range(INFLOW_MAX_ITER):
         n_iter += 1
-        f, df, kg = _inflow_residual(x, ct0, ct1, lamc, mu2, g)
+        f, df, kg = _inflow_residual(x, ct0, ct1, lamc, mu2, g, kappa)
         if f == 0.0:
             break
         if f < 0.0:
@@ -494,7 +512,7 @@ def _solve_inflow(ct0, ct1, lamc, mu2, g, guess):
         step = xn - x
         x = xn
         if abs(step) < INFLOW_TOL or hi - lo < INFLOW_TOL:
-            f, df, kg = _inflow_residual(x, ct0, ct1, lamc, mu2, g)
+            f, df, kg = _inflow_residual(x, ct0, ct1, lamc, mu2, g, kappa)
             break
     return sgn * x, n_iter, kg
 
@@ -657,7 +675,7 @@ def rotor_eval(prm, u, v, w, p, q, r, theta0, cyclic_a1, cyclic_b1, rho, omega, 
         guess = lambda_i
         if not (abs(guess) < 10.0):  # NaN or absurd warm start
             guess = 0.0
-        lam_i, n_iter, k_g = _solve_inflow(ct0, ct1, lamc, mu2, g, guess)
+        lam_i, n_iter, k_g = _solve_inflow(ct0, ct1, lamc, mu2, g, guess, prm[P_INDUCED_FACTOR])
     else:
         lam_i = lambda_i
         n_iter = 0

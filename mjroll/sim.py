@@ -24,6 +24,11 @@ from pathlib import Path
 import numpy as np
 
 from mjroll import units
+from mjroll.flight import Flight
+from mjroll.forces import (
+    OUT_DOWNLOAD, OUT_MAIN_A1, OUT_MAIN_B1, OUT_MAIN_KG, OUT_MAIN_POWER, OUT_MAIN_THRUST,
+    OUT_MAIN_VI, OUT_TAIL_POWER,
+)
 from mjroll.frames import aero_rates, euler_from_quat
 from mjroll.vehicle import WHEELS, SimulationError, Vehicle
 
@@ -50,9 +55,26 @@ HISTORY_CHANNELS = (
     *((f"tire_load_{w}", f"tire_load_{w}_lbf", units.LBF, "{:.2f}") for w in WHEELS),
     *((f"strut_stroke_{w}", f"strut_stroke_{w}_in", units.IN, "{:.4f}") for w in WHEELS),
     ("tow_force", "tow_force_lbf", units.LBF, "{:.2f}"),
+    # flight channels (NaN when the rotors are not modelled: parked, tow)
+    ("tas", "tas_kt", units.KT, "{:.4f}"),
+    ("collective", "collective_deg", units.DEG, "{:.4f}"),
+    ("longitudinal_cyclic", "longitudinal_cyclic_deg", units.DEG, "{:.4f}"),
+    ("lateral_cyclic", "lateral_cyclic_deg", units.DEG, "{:.4f}"),
+    ("pedal", "pedal_deg", units.DEG, "{:.4f}"),
+    ("torque", "torque_pct", 0.01, "{:.3f}"),
+    ("torque_available", "torque_available_pct", 0.01, "{:.3f}"),
+    ("main_rotor_thrust", "main_rotor_thrust_lbf", units.LBF, "{:.1f}"),
+    ("main_rotor_power", "main_rotor_power_shp", units.HP, "{:.1f}"),
+    ("tail_rotor_power", "tail_rotor_power_shp", units.HP, "{:.1f}"),
+    ("ground_effect_factor", "ground_effect_factor", 1.0, "{:.5f}"),
+    ("induced_velocity", "induced_velocity_ft_s", units.FT, "{:.4f}"),
+    ("download", "download_lbf", units.LBF, "{:.1f}"),
+    ("flapping_a1", "flapping_a1_deg", units.DEG, "{:.4f}"),
+    ("flapping_b1", "flapping_b1_deg", units.DEG, "{:.4f}"),
 )
 HISTORY_NAMES = tuple(c[0] for c in HISTORY_CHANNELS)
 _CH = {name: i for i, name in enumerate(HISTORY_NAMES)}
+assert _CH["tow_force"] == 21 and _CH["flapping_b1"] == 36  # Recorder.record writes by index
 
 # Summary fields: (SI name, output key, factor dividing the SI value). Fields absent from a
 # run's summary are omitted; string/bool fields are written as they are.
@@ -81,6 +103,11 @@ SUMMARY_FIELDS = (
     ("tow_drag_error", "tow_drag_error_pct", 0.01),
     ("max_lateral_drift", "max_lateral_drift_ft", units.FT),
     ("max_heading_deviation", "max_heading_deviation_deg", units.DEG),
+    ("trim_torque", "trim_torque_pct", 0.01),
+    ("trim_pitch", "trim_pitch_deg", units.DEG),
+    ("trim_roll", "trim_roll_deg", units.DEG),
+    ("final_tas", "final_tas_kt", units.KT),
+    ("final_torque", "final_torque_pct", 0.01),
     ("simulated_time", "simulated_time_s", 1.0),
     ("wall_time", "wall_time_s", 1.0),
     ("steps", "steps", None),
@@ -126,7 +153,8 @@ class Recorder:
         self.phase = np.empty(capacity, dtype=object)
         self.n = 0
 
-    def record(self, vehicle: Vehicle, t: float, phase: str, tow_force: float) -> None:
+    def record(self, vehicle: Vehicle, t: float, phase: str, tow_force: float,
+               flight: Flight | None = None) -> None:
         if self.n >= len(self.buffer):
             return
         row = self.buffer[self.n]
@@ -145,6 +173,26 @@ class Recorder:
         row[15:18] = d.sensordata[vehicle._touch_adr]
         row[18:21] = vehicle.strut_strokes()
         row[21] = tow_force
+        if flight is not None:
+            c = flight.controls
+            out = flight.out
+            e = flight.engine
+            w = flight.wind
+            row[22] = math.sqrt((v[0] - w[0]) ** 2 + (v[1] - w[1]) ** 2 + (v[2] - w[2]) ** 2)
+            row[23] = c.collective
+            row[24] = c.longitudinal
+            row[25] = c.lateral
+            row[26] = c.pedal
+            row[27] = e.power_delivered / e._p100
+            row[28] = e.power_available / e._p100
+            row[29] = out[OUT_MAIN_THRUST]
+            row[30] = out[OUT_MAIN_POWER]
+            row[31] = out[OUT_TAIL_POWER]
+            row[32] = out[OUT_MAIN_KG]
+            row[33] = out[OUT_MAIN_VI]
+            row[34] = out[OUT_DOWNLOAD]
+            row[35] = out[OUT_MAIN_A1]
+            row[36] = out[OUT_MAIN_B1]
         self.phase[self.n] = phase
         self.n += 1
 
@@ -160,14 +208,23 @@ class Procedure:
 
     kind = "base"
     phase = "ground"
+    needs_flight = False  # True: rotor, airframe and engine forces act (a Flight is built)
+    settles = True        # the aircraft settles on its gear before the procedure starts
 
-    def __init__(self, scenario, vehicle: Vehicle):
+    def __init__(self, scenario, vehicle: Vehicle, flight: Flight | None = None):
         self.scenario = scenario
         self.vehicle = vehicle
+        self.flight = flight
         self.tow_force = 0.0
+
+    def start(self) -> None:
+        """Called once after settling, before the first step (airborne starts go here)."""
 
     def before_step(self, t: float) -> None:
         """Apply this step's forces (accumulate them on the vehicle)."""
+
+    def after_step(self, t: float) -> None:
+        """Read the new state (after the physics step)."""
 
     def finished(self, t: float) -> str | None:
         """Return a reason string to stop with success, or None to go on."""
@@ -196,8 +253,8 @@ class Tow(Procedure):
     KI_PER_KG = 0.8  # [N/m/kg]
     MAX_ACCEL = 0.3 * units.G0
 
-    def __init__(self, scenario, vehicle):
-        super().__init__(scenario, vehicle)
+    def __init__(self, scenario, vehicle, flight=None):
+        super().__init__(scenario, vehicle, flight)
         proc = scenario.procedure
         self.target_speed = getattr(proc, "tow_speed", None)
         self.fixed_force = getattr(proc, "tow_force", None)
@@ -236,7 +293,43 @@ class Tow(Procedure):
         return out
 
 
-PROCEDURES = {"parked": Parked, "tow": Tow}
+class FixedControls(Procedure):
+    """Rotors turning, controls held: the given values, or the trim of an airborne start
+    (``initial.airspeed``) with any given control replacing its trim value."""
+
+    kind = "fixed_controls"
+    phase = "fixed_controls"
+    needs_flight = True
+
+    def __init__(self, scenario, vehicle, flight=None):
+        super().__init__(scenario, vehicle, flight)
+        self.settles = scenario.initial.airspeed is None
+        self.trim = None
+
+    def start(self):
+        init, proc = self.scenario.initial, self.scenario.procedure
+        c = self.flight.controls
+        if init.airspeed is not None:
+            self.trim = self.flight.start_in_trim(init.airspeed, init.wheel_height, x=init.distance)
+        for attr, name in (("collective", "collective"), ("longitudinal", "longitudinal_cyclic"),
+                           ("lateral", "lateral_cyclic"), ("pedal", "pedal")):
+            value = getattr(proc, name)
+            if value is not None:
+                setattr(c, attr, value)
+
+    def summary(self, history):
+        out = {}
+        if self.trim is not None:
+            out["trim_torque"] = self.trim.torque_pct * 0.01
+            out["trim_pitch"] = self.trim.pitch
+            out["trim_roll"] = self.trim.roll
+        if len(history["time"]):
+            out["final_tas"] = float(history["tas"][-1])
+            out["final_torque"] = float(history["torque"][-1])
+        return out
+
+
+PROCEDURES = {"parked": Parked, "tow": Tow, "fixed_controls": FixedControls}
 
 
 def available_procedures() -> tuple[str, ...]:
@@ -250,12 +343,20 @@ class NotAvailableError(RuntimeError):
 
 # --------------------------------------------------------------------------- run
 def build_vehicle(scenario) -> Vehicle:
+    """The vehicle of a scenario: weight, numerics, and gravity tilted by the runway slope
+    (the world frame is the runway's)."""
     sim = scenario.simulation
-    return Vehicle(
+    vehicle = Vehicle(
         gross_mass=scenario.vehicle.gross_weight,
         timestep=sim.timestep,
         integrator=sim.integrator,
     )
+    slope = scenario.environment.runway_slope
+    if slope:
+        angle = math.atan(slope)
+        g = units.G0
+        vehicle.model.opt.gravity[:] = (-g * math.sin(angle), 0.0, -g * math.cos(angle))
+    return vehicle
 
 
 def run(scenario, progress=None) -> RunResult:
@@ -283,18 +384,25 @@ def run(scenario, progress=None) -> RunResult:
     }
     outcome, reason = "success", ""
     steps = 0
+    procedure_class = PROCEDURES[kind]
+    flight = Flight(vehicle, scenario.environment) if procedure_class.needs_flight else None
+    procedure = procedure_class(scenario, vehicle, flight)
     try:
         # Settle on the gear with the clock stopped.
-        n_settle = int(round(scenario.simulation.settle_time / dt))
-        for _ in range(n_settle):
-            vehicle.step()
-        steps += n_settle
-        if init.speed:
-            _set_ground_speed(vehicle, init.speed)
+        if procedure.settles:
+            n_settle = int(round(scenario.simulation.settle_time / dt))
+            for _ in range(n_settle):
+                vehicle.step()
+            steps += n_settle
+            if init.speed:
+                _set_ground_speed(vehicle, init.speed)
+        procedure.start()
+        if flight is not None:
+            flight.prime()
     except SimulationError as err:
         outcome, reason = "diverged", f"while settling: {err}"
-
-    procedure = PROCEDURES[kind](scenario, vehicle)
+    except RuntimeError as err:  # no trim for an airborne start
+        outcome, reason = "no_trim", str(err)
     t_max = scenario.stop.max_time
     max_distance = scenario.stop.max_distance
     every = max(1, int(round(1.0 / (scenario.outputs.history_rate * dt))))
@@ -302,23 +410,26 @@ def run(scenario, progress=None) -> RunResult:
     recorder = Recorder(n_steps // every + 2)
     t0 = vehicle.time
     x0 = float(vehicle.data.qpos[0])
-    recorder.record(vehicle, 0.0, procedure.phase, 0.0)
+    recorder.record(vehicle, 0.0, procedure.phase, 0.0, flight)
     peak = np.zeros(3)
     next_progress = 1.0
     i = 0
     if outcome == "success":
         for i in range(1, n_steps + 1):
             procedure.before_step(vehicle.time - t0)
+            if flight is not None:
+                flight.apply_forces()
             try:
                 vehicle.step()
             except SimulationError as err:
                 outcome, reason = "diverged", str(err)
                 break
             t = vehicle.time - t0
+            procedure.after_step(t)
             loads = vehicle.data.sensordata[vehicle._touch_adr]
             np.maximum(peak, loads, out=peak)
             if i % every == 0:
-                recorder.record(vehicle, t, procedure.phase, procedure.tow_force)
+                recorder.record(vehicle, t, procedure.phase, procedure.tow_force, flight)
             if vehicle.data.ncon > 3 and vehicle.airframe_ground_contact():
                 outcome, reason = "ground_contact", f"airframe touched the runway at t = {t:.2f} s"
                 break
@@ -335,7 +446,8 @@ def run(scenario, progress=None) -> RunResult:
         else:
             reason = f"reached the stop time {t_max:g} s"
         if recorder.n and recorder.buffer[recorder.n - 1, 0] < vehicle.time - t0 - 1e-9:
-            recorder.record(vehicle, vehicle.time - t0, procedure.phase, procedure.tow_force)
+            recorder.record(vehicle, vehicle.time - t0, procedure.phase, procedure.tow_force,
+                            flight)
     steps += i
     try:
         vehicle.check_full()

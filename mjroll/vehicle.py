@@ -207,6 +207,7 @@ class Vehicle:
         self._warning_view = self.data.warning.number
         self._warning_total = 0
         self._key_parked = m.key("parked").id
+        self._extended = None
         self.reset()
 
     # ------------------------------------------------------------------ set-up
@@ -349,6 +350,86 @@ class Vehicle:
             if c.geom1 in self._crash_geoms or c.geom2 in self._crash_geoms:
                 return True
         return False
+
+    # ------------------------------------------------------------------ geometry
+    def force_geometry(self) -> dict:
+        """Body-frame geometry for :class:`mjroll.forces.ForceModel`, read from the MJCF sites.
+
+        ``main_hub``/``tail_hub``/``wing``/``stabilator``/``fin`` positions [m] and the
+        body->shaft rotations ``main_shaft``/``tail_shaft`` (the shaft frame is the hub
+        site's frame).
+        """
+        def shaft(name):
+            return quat_to_matrix(self.site_quat_body[name]).T.copy()
+
+        return {
+            "main_hub": self.site_pos_body["main_rotor_hub"].copy(),
+            "main_shaft": shaft("main_rotor_hub"),
+            "tail_hub": self.site_pos_body["tail_rotor_hub"].copy(),
+            "tail_shaft": shaft("tail_rotor_hub"),
+            "wing": self.site_pos_body["wing_ac"].copy(),
+            "stabilator": self.site_pos_body["stabilator_ac"].copy(),
+            "fin": self.site_pos_body["fin_ac"].copy(),
+        }
+
+    def extended_gear(self) -> dict:
+        """The airborne gear pose (struts fully extended), in body axes.
+
+        Found once by bisection on each trailing-arm angle until the strut tendon reaches its
+        free length (its upper range limit), on a scratch copy of the data. Returns
+        ``wheels`` (3, 3) wheel-centre positions [m], ``arm_angles`` (3,) [rad] and
+        ``cg_offset`` (3,) [m], the whole-aircraft centre of mass (gear included) relative to
+        the fuselage origin.
+        """
+        if self._extended is not None:
+            return {k: v.copy() for k, v in self._extended.items()}
+        m = self.model
+        d = mujoco.MjData(m)
+        mujoco.mj_resetDataKeyframe(m, d, self._key_parked)
+        q = self._root_qpos
+        d.qpos[q:q + 7] = (0.0, 0.0, 10.0, 1.0, 0.0, 0.0, 0.0)
+        angles = np.zeros(3)
+        for k in range(3):
+            adr = int(self._arm_qpos[k])
+            target = float(self.gear.strut_free_length[k])
+
+            def length(angle):
+                d.qpos[adr] = angle
+                mujoco.mj_fwdPosition(m, d)
+                return float(d.ten_length[self._strut[k]])
+
+            lo, hi = -1.0, 1.0
+            f_lo = length(lo) - target
+            f_hi = length(hi) - target
+            if f_lo * f_hi > 0:
+                raise RuntimeError("strut free length not bracketed by the arm range")
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                f_mid = length(mid) - target
+                if f_mid * f_lo > 0:
+                    lo, f_lo = mid, f_mid
+                else:
+                    hi = mid
+            angles[k] = 0.5 * (lo + hi)
+            d.qpos[adr] = angles[k]
+        mujoco.mj_fwdPosition(m, d)
+        centre = d.qpos[q:q + 3].copy()
+        self._extended = {
+            "wheels": np.array([d.site_xpos[s] - centre for s in self._wheel_site]),
+            "arm_angles": angles,
+            "cg_offset": d.subtree_com[self.fuselage_id] - centre,
+        }
+        return self.extended_gear()
+
+    def set_arm_angles(self, angles) -> None:
+        """Set the three trailing-arm angles [rad] (e.g. :meth:`extended_gear` for a flight start)."""
+        for k in range(3):
+            self.data.qpos[self._arm_qpos[k]] = angles[k]
+
+    @property
+    def tire_radii(self) -> np.ndarray:
+        """Undeformed tyre radii [m], :data:`WHEELS` order."""
+        return self._wheel_radius.copy()
 
     # ------------------------------------------------------------------ forces
     def apply_at_site(self, name: str, force_body, moment_body=None) -> None:

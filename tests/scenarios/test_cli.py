@@ -93,7 +93,7 @@ def test_validate_every_shipped_scenario():
 
 def test_unavailable_procedure_is_a_clear_error(tmp_path, capsys):
     path = tmp_path / "fc.yaml"
-    path.write_text(VALID.replace("{kind: parked}", "{kind: fixed_controls, collective_deg: 10}"))
+    path.write_text(VALID.replace("{kind: parked}", "{kind: all_engines_takeoff, liftoff_speed_kt: 45}"))
     assert cli.main(["run", str(path), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert "procedure.kind" in err and "not available" in err

@@ -277,9 +277,13 @@ def test_kind_specific_defaults_and_fields():
             base + "{kind: all_engines_takeoff, liftoff_speed_kt: 40, cdp_height_ft: 50}")
     fixed = config.load_scenario_text(base + "{kind: fixed_controls, collective_deg: 10}")
     assert fixed.procedure.collective == pytest.approx(10 * units.DEG)
-    assert fixed.procedure.pedal == 0.0
-    with pytest.raises(ScenarioError, match="required key missing for procedure kind"):
+    assert fixed.procedure.pedal is None  # held at 0 on the ground, the trim value airborne
+    with pytest.raises(ScenarioError, match="collective_deg: must be given unless initial.airspeed"):
         config.load_scenario_text(base + "{kind: fixed_controls}")
+    trimmed = config.load_scenario_text(
+        base + "{kind: fixed_controls}\ninitial: {airspeed_kt: 61, wheel_height_ft: 200}")
+    assert trimmed.initial.airspeed == pytest.approx(61 * units.KT)
+    assert trimmed.procedure.collective is None
     with pytest.raises(ScenarioError, match="needs exactly one of tow_speed"):
         config.load_scenario_text(base + "{kind: tow}")
     with pytest.raises(ScenarioError, match="give only one of tow_speed"):

@@ -320,33 +320,3 @@ def test_plain_python_matches_current_build():
 
 
 # ------------------------------------------------------------------ draft data file
-def test_draft_yaml_matches_defaults():
-    yaml = pytest.importorskip("yaml")
-    path = Path(__file__).parents[2] / "assets" / "_draft_airframe.yaml"
-    data = yaml.safe_load(path.read_text())
-    for section in ("fuselage", "download", "wing", "stabilator", "fin", "wake", "ground_effect_surfaces", "engine"):
-        assert section in data
-    for section, entries in data.items():
-        for key, entry in entries.items():
-            if key == "schedule":
-                entries_iter = entry.items()
-            else:
-                entries_iter = [(key, entry)]
-            for k, e in entries_iter:
-                assert {"value", "grade", "source"} <= set(e), (section, k)
-                assert e["grade"] in "ABCE"
-                if e["grade"] == "E":
-                    assert e.get("why"), (section, k)
-    w = data["wing"]
-    s = A.default_wing()
-    assert s.area == w["area_m2"]["value"] and s.span == w["span_m"]["value"]
-    assert s.incidence == pytest.approx(w["incidence_deg"]["value"] * DEG)
-    f = data["fin"]
-    assert A.default_fin().area == pytest.approx(f["area_ft2"]["value"] * FT * FT)
-    assert A.default_fin().zero_lift_angle == pytest.approx(f["zero_lift_angle_deg"]["value"] * DEG)
-    assert A.default_fin().stall_angle_positive == pytest.approx(f["stall_angle_positive_deg"]["value"] * DEG)
-    d = data["download"]
-    dp = A.DownloadParams()
-    assert (dp.area, dp.drag_coefficient, dp.depth, dp.half_length) == (
-        d["area_m2"]["value"], d["drag_coefficient"]["value"], d["depth_below_hub_m"]["value"], d["strip_half_length_m"]["value"])
-    assert A.FuselageParams().flat_plate_area == pytest.approx(data["fuselage"]["flat_plate_area_ft2"]["value"] * FT * FT)

@@ -268,3 +268,32 @@ def test_tail_rotor_fin_correction():
     # fades in edgewise flow
     t3, _, k3 = rotor.tail_rotor_fin_correction(10000.0, 2e5, 5.0, 60.0, 2.0, area, False)
     assert t3 > 0.99 * 10000.0 and k3 < 0.02
+
+
+def test_hover_induced_power_from_the_shaft_torque():
+    """With no profile drag the shaft power is the induced power: ideal within 2 %, and
+    kappa times ideal with the induced-power factor (the calibrated apache value)."""
+    base = MAIN.replace(hinge_offset=0.0, root_cutout=0.0, tip_loss=1.0, delta0=0.0, delta2=0.0)
+    rho = 1.225
+    area = base.disc_area
+    for kappa in (1.0, 1.13):
+        prm = base.replace(induced_power_factor=kappa)
+        for th in (8.0, 14.0):
+            r = rotor_loads(prm, theta0=D(th), rho=rho)
+            ideal = r.thrust**1.5 / math.sqrt(2 * rho * area)
+            assert r.power == pytest.approx(kappa * ideal, rel=0.02), (kappa, th)
+            assert r.v_i == pytest.approx(kappa * math.sqrt(r.thrust / (2 * rho * area)), rel=0.01)
+
+
+def test_induced_power_factor_in_forward_flight():
+    """kappa scales the induced velocity in forward flight too (v_i ~ kappa C_T / (2 mu))."""
+    base = MAIN.replace(delta0=0.0, delta2=0.0)
+    r1 = rotor_loads(base, u=30.0, theta0=D(12.0), cyclic_b1=D(2.0))
+    rk = rotor_loads(base.replace(induced_power_factor=1.13), u=30.0, theta0=D(12.0),
+                     cyclic_b1=D(2.0))
+    mu, ct1, ctk = r1.mu, r1.ct, rk.ct
+    assert r1.lambda_i == pytest.approx(ct1 / (2 * math.hypot(mu, r1.lambda_total)), rel=1e-6)
+    lam_mass = rk.lambda_total - rk.lambda_i + rk.lambda_i / 1.13
+    assert rk.lambda_i == pytest.approx(1.13 * ctk / (2 * math.hypot(mu, lam_mass)), rel=1e-6)
+    with pytest.raises(ValueError, match="induced_power_factor"):
+        base.replace(induced_power_factor=0.9)

@@ -1,0 +1,192 @@
+"""The flying aircraft: MuJoCo vehicle + force model + engines + wind, stepped together.
+
+:class:`Flight` is what the simulation loop drives once the rotors turn. Each step,
+:meth:`Flight.apply_forces` reads the free joint straight from ``qpos``/``qvel`` (never the
+stale ``xmat``), evaluates the fused force kernel (:func:`mjroll.forces.flight_wrench`) for the
+current :class:`~mjroll.types.Controls`, adds the wrench to the vehicle's accumulator and steps
+the engines with the rotor shaft powers; then the caller runs ``vehicle.step()``. The forces
+are held over the RK4 stages of the step (zero-order hold).
+
+Wind: a steady wind over the runway (``environment.wind_speed``, ``wind_from``); the force
+model sees the velocity relative to the air. Runway slope: the world frame is the runway's,
+so a slope tilts gravity in it (``build_vehicle`` sets ``model.opt.gravity``); heights and
+climb rates are then relative to the runway surface.
+
+:meth:`Flight.observe` fills an :class:`~mjroll.types.Observation` for the pilot, and
+:meth:`Flight.start_in_trim` places the aircraft airborne in a steady trim (gear extended).
+
+Layer 6 (with :mod:`mjroll.sim`): imports the force models, the vehicle and the trim.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from mjroll.engine import Engine
+from mjroll.forces import (
+    CT_COLLECTIVE, CT_LATERAL, CT_LONGITUDINAL, CT_PEDAL, ST_OMEGA_MAIN, ST_OMEGA_TAIL, ST_RHO,
+    AircraftData, ForceModel, flight_wrench, load_aircraft_data,
+)
+from mjroll.frames import quat_from_euler
+from mjroll.types import Controls, Observation
+from mjroll.vehicle import Vehicle
+
+
+def wind_vector(wind_speed: float, wind_from: float) -> np.ndarray:
+    """World-frame wind velocity [m/s]: ``wind_from`` 0 = headwind (air moving toward -x),
+    +pi/2 = from the left (air moving toward -y)."""
+    return np.array([-wind_speed * math.cos(wind_from), -wind_speed * math.sin(wind_from), 0.0])
+
+
+class Flight:
+    """Vehicle, force model, engines and wind of one run.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    environment : EnvironmentConfig
+        Ambient conditions (density, pressure, temperature for the engines) and wind.
+    data : AircraftData, optional
+        Force-model data; default the bundled ``apache.yaml``.
+    """
+
+    def __init__(self, vehicle: Vehicle, environment, data: AircraftData | None = None):
+        self.vehicle = vehicle
+        self.data = data if data is not None else load_aircraft_data()
+        self.model = ForceModel(self.data, vehicle.force_geometry())
+        self.environment = environment
+        self.atmosphere = environment.atmosphere()
+        self.engine = Engine(self.data.engine, self.atmosphere.pressure,
+                             self.atmosphere.temperature)
+        self.wind = wind_vector(environment.wind_speed, environment.wind_from)
+        st = self.model.state
+        st[ST_RHO] = self.atmosphere.density
+        st[ST_OMEGA_MAIN] = self.data.main_rotor.omega_nominal
+        st[ST_OMEGA_TAIL] = self.data.tail_rotor.omega_nominal
+        self.controls = Controls()
+        self.dt = vehicle.timestep
+        d = vehicle.data
+        m = self.model
+        self._qpos, self._qvel = d.qpos, d.qvel
+        self._rq, self._rv = vehicle._root_qpos, vehicle._root_dof
+        self._args = (d.qpos, d.qvel, vehicle._root_qpos, vehicle._root_dof, self.wind, m.state,
+                      m.controls, m.geometry, m.p_main, m.p_tail, m.p_fus, m.p_dl, m.p_wing,
+                      m.p_stab, m.p_fin, m.p_sched, m.p_wake, m.p_tf, m.scratch, m.out,
+                      vehicle._force_body, vehicle._moment_body)
+        self._ctl = m.controls
+        self.out = m.out
+        self._prev_ground_speed = None
+        self._accel = 0.0
+        wheel_site = vehicle._wheel_site
+        self._site_z = [(int(wheel_site[k]), float(vehicle.tire_radii[k])) for k in range(3)]
+        self._touch = [int(a) for a in vehicle._touch_adr]
+
+    # ------------------------------------------------------------------ stepping
+    def apply_forces(self) -> None:
+        """Evaluate the force model for the current controls and queue the wrench; step the
+        engines with this step's rotor powers. Call before ``vehicle.step()``."""
+        c, ctl = self.controls, self._ctl
+        ctl[CT_COLLECTIVE] = c.collective
+        ctl[CT_LONGITUDINAL] = c.longitudinal
+        ctl[CT_LATERAL] = c.lateral
+        ctl[CT_PEDAL] = c.pedal
+        flight_wrench(*self._args)
+        out = self.out
+        self.engine.step(self.dt, out[6], out[7])
+
+    def prime(self) -> None:
+        """Evaluate the forces once without applying them or advancing the engines' clocks,
+        so that the first history sample shows the initial rotor state and torque."""
+        args = list(self._args)
+        args[-2] = np.zeros(3)
+        args[-1] = np.zeros(3)
+        ctl, c = self._ctl, self.controls
+        ctl[CT_COLLECTIVE], ctl[CT_LONGITUDINAL] = c.collective, c.longitudinal
+        ctl[CT_LATERAL], ctl[CT_PEDAL] = c.lateral, c.pedal
+        flight_wrench(*args)
+        self.engine.step(0.0, self.out[6], self.out[7])
+
+    # ------------------------------------------------------------------ pilot's view
+    def observe(self, obs: Observation, t: float, x0: float, y0: float) -> None:
+        """Update ``obs`` in place from the current state (after ``vehicle.step()``)."""
+        q, v = self._qpos, self._qvel
+        rq, rv = self._rq, self._rv
+        w, qx, qy, qz = q[rq + 3], q[rq + 4], q[rq + 5], q[rq + 6]
+        # Euler angles (aerospace sense) from the quaternion of a y-left, z-up body frame
+        r00 = 1.0 - 2.0 * (qy * qy + qz * qz)
+        r10 = 2.0 * (qx * qy + w * qz)
+        r20 = 2.0 * (qx * qz - w * qy)
+        r21 = 2.0 * (qy * qz + w * qx)
+        r22 = 1.0 - 2.0 * (qx * qx + qy * qy)
+        obs.pitch = math.asin(max(-1.0, min(1.0, r20)))
+        obs.roll = math.atan2(r21, r22)
+        obs.yaw = -math.atan2(r10, r00)
+        p, qq, r = v[rv + 3], v[rv + 4], v[rv + 5]
+        obs.roll_rate = p
+        obs.pitch_rate = -qq
+        obs.yaw_rate = -r
+        vx, vy, vz = v[rv], v[rv + 1], v[rv + 2]
+        ax, ay, az = vx - self.wind[0], vy - self.wind[1], vz - self.wind[2]
+        obs.tas = math.sqrt(ax * ax + ay * ay + az * az)
+        obs.ground_speed = vx
+        obs.climb_rate = vz
+        obs.lateral_speed = -vy
+        obs.time = t
+        obs.dt = self.dt
+        obs.x = q[rq] - x0
+        obs.y = q[rq + 1] - y0
+        if self._prev_ground_speed is not None:
+            raw = (vx - self._prev_ground_speed) / self.dt
+            self._accel += (raw - self._accel) * (self.dt / 0.2)
+        self._prev_ground_speed = vx
+        obs.longitudinal_accel = self._accel
+        xpos = self.vehicle.data.site_xpos
+        (s0, r0), (s1, r1), (s2, r2) = self._site_z
+        h0 = xpos[s0, 2] - r0
+        h1 = xpos[s1, 2] - r1
+        h2 = xpos[s2, 2] - r2
+        hm = h0 if h0 < h1 else h1
+        obs.wheel_height_main = hm
+        obs.wheel_height_tail = h2
+        obs.wheel_height_min = hm if hm < h2 else h2
+        sd = self.vehicle.data.sensordata
+        obs.on_ground = (sd[self._touch[0]] + sd[self._touch[1]] + sd[self._touch[2]]) > 0.0
+        e = self.engine
+        obs.torque = e.power_delivered / e._p100
+        obs.torque_available = e.power_available / e._p100
+
+    # ------------------------------------------------------------------ airborne start
+    def start_in_trim(self, airspeed: float, wheel_height: float, x: float = 0.0):
+        """Place the aircraft airborne in the level trim at true airspeed [m/s] and wheel
+        height [m], heading down the runway, gear extended; set the controls to the trim.
+        Returns the :class:`~mjroll.trim.TrimResult` (raises ``TrimFailure`` if none)."""
+        from mjroll.trim import Trimmer, TrimFailure
+
+        veh = self.vehicle
+        trimmer = Trimmer(veh.gross_mass, self.environment.pressure_altitude,
+                          self.environment.temperature, data=self.data, vehicle=veh)
+        res = trimmer.trim(airspeed, 0.0, wheel_height)
+        if not res.trimmed:
+            raise TrimFailure(f"no level trim at {airspeed:.2f} m/s (residual {res.residual:.1e})")
+        gear = veh.extended_gear()
+        rot_quat = quat_from_euler(res.roll, res.pitch, 0.0)
+        d = veh.data
+        rq, rv = veh._root_qpos, veh._root_dof
+        trimmer._set_state(res.unknowns, airspeed, 0.0, wheel_height)
+        z_cg = float(trimmer.model.state[6])
+        veh.reset(x=x)
+        veh.set_arm_angles(gear["arm_angles"])
+        d.qpos[rq:rq + 3] = (x, 0.0, z_cg)
+        d.qpos[rq + 3:rq + 7] = rot_quat
+        d.qvel[:] = 0.0
+        d.qvel[rv:rv + 3] = np.array([airspeed, 0.0, 0.0]) + self.wind
+        import mujoco
+
+        mujoco.mj_forward(veh.model, d)
+        c = self.controls
+        c.collective, c.longitudinal = res.collective, res.longitudinal_cyclic
+        c.lateral, c.pedal = res.lateral_cyclic, res.pedal
+        self.model.reset_inflow()
+        return res

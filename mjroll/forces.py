@@ -1,0 +1,642 @@
+"""The whole external force model of one step: both rotors, airframe, in one fused kernel.
+
+:func:`vehicle_wrench` is a numba kernel that takes the rigid-body state relative to the air and
+the four controls and returns the total rotor and aerodynamic force and moment on the fuselage
+(body axes, about the CG) plus diagnostics (rotor powers, thrust, inflow, flapping, download,
+surface loads). It calls the kernels of :mod:`mjroll.rotor` and :mod:`mjroll.aero`; nothing here
+allocates. Gravity, gear and tyre forces are MuJoCo's. The engines (:mod:`mjroll.engine`) take
+the rotor powers from the diagnostics; rotor speed is constant (100 % Nr) in this version, so the
+engine does not feed back into the forces.
+
+:class:`ForceModel` holds the parameter arrays (built from ``assets/apache.yaml`` by
+:func:`load_aircraft_data`), the geometry (body-frame site positions and shaft orientations,
+passed in by the caller: they come from the MJCF through :class:`mjroll.vehicle.Vehicle`), and
+preallocated state, control, scratch and output arrays. ``ForceModel.evaluate()`` runs the kernel
+on whatever the caller wrote into ``state`` and ``controls``.
+
+Frames and conventions
+----------------------
+- Body axes x forward, y left, z up, origin at the CG (the fuselage body origin).
+- ``state[ST_U:ST_W+1]`` is the CG velocity **relative to the air** in body axes
+  (``v_cg - wind``); the relative wind at a point is ``-(v_rel + omega x r)`` plus any rotor wake.
+- Each rotor's shaft frame comes from its MJCF site (``main_rotor_hub``: z up the shaft, tilted
+  5 deg forward; ``tail_rotor_hub``: z to the right, so positive thrust points to starboard).
+  ``geometry`` holds the body->shaft rotation ``S`` (rows = shaft axes in body coordinates).
+- Controls (all blade pitch angles, [rad]):
+  ``CT_COLLECTIVE`` main-rotor collective at 0.75 R; ``CT_LONGITUDINAL`` cyclic B1 (> 0 tilts
+  the disc forward: stick forward); ``CT_LATERAL`` cyclic A1 (> 0 tilts the disc to starboard:
+  stick right); ``CT_PEDAL`` tail-rotor collective at 0.75 R (> 0: more thrust to starboard,
+  nose left). The kernel converts 0.75 R pitch to the shaft-axis value ``theta0`` of the rotor
+  kernel with the twist.
+
+What acts where
+---------------
+- Main rotor: hub force and moment (shaft axes) at ``main_rotor_hub``; ground effect from the
+  hub height above the runway (``state[ST_Z]`` plus the rotated hub offset).
+- Tail rotor: hub loads at ``tail_rotor_hub``, no ground effect; its thrust and power are
+  corrected for the fin blockage (:func:`mjroll.rotor.tail_rotor_fin_correction`). The fin then
+  sees the free stream and the main-rotor wake only: the blockage factor already holds the load
+  that the tail-rotor flow puts on the fin, so adding that flow to the fin would count it twice.
+  The wake factor at the fin is reported (``OUT_TR_FIN_WAKE``) for information.
+- Fuselage (ADS-10 form) at the CG, free stream only; download of the main-rotor wake on the
+  fuselage and stub wings along ``-z_shaft`` at the download centroid below the hub; wing at
+  ``wing_ac``, free stream (its wake load is part of the download); stabilator at
+  ``stabilator_ac`` and fin at ``fin_ac``, free stream plus the main-rotor wake from the
+  skewed-cylinder model. The wake skews away from the hub-plane velocity (so sideslip turns the
+  wake sideways); the stabilator incidence follows the airspeed schedule with the calibrated
+  airspeed ``TAS sqrt(rho/rho0)``.
+- Wing and stabilator lift feel the runway (ground influence) through their height above it.
+
+Symbols: theta (blade pitch), A1/B1 (cyclic), v_i (induced velocity), chi (wake skew),
+K_G (ground-effect factor), S (body->shaft rotation), r (site position from the CG).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from mjroll import units
+from mjroll._jit import njit
+from mjroll.aero import (
+    DL_DEPTH, DL_OUT_FORCE, DL_OUT_SIZE, FUS_OUT_SIZE, SF_OUT_ALPHA, SF_OUT_CL, SF_OUT_SIZE,
+    WK_OUT_SIZE, WK_OUT_VZ, DownloadParams, FuselageParams, StabilatorScheduleParams,
+    SurfaceParams, WakeParams, download_force, fuselage_force, stabilator_incidence,
+    surface_force, wake_velocity,
+)
+from mjroll.engine import EngineParams
+from mjroll.rotor import (
+    OUT_A0, OUT_A1, OUT_B1, OUT_CHI, OUT_CT, OUT_FX, OUT_FY, OUT_FZ, OUT_KG, OUT_LAMBDA_I,
+    OUT_MU, OUT_MX, OUT_MY, OUT_MZ, OUT_POWER, OUT_SIZE, OUT_T, OUT_VI, P_RADIUS, P_TWIST,
+    RotorParams, rotor_kernel, tail_rotor_fin_correction,
+)
+
+RHO0 = 1.225  # [kg/m^3] ISA sea-level density (calibrated airspeed)
+
+# --------------------------------------------------------------------------- state layout
+ST_U, ST_V, ST_W = 0, 1, 2          # CG velocity relative to the air, body axes [m/s]
+ST_P, ST_Q, ST_R = 3, 4, 5          # body rates [rad/s]
+ST_Z = 6                            # CG height above the runway [m]
+ST_R20, ST_R21, ST_R22 = 7, 8, 9    # third row of body->world rotation (world z of body axes)
+ST_RHO = 10                         # air density [kg/m^3]
+ST_OMEGA_MAIN = 11                  # main-rotor speed [rad/s]
+ST_OMEGA_TAIL = 12                  # tail-rotor speed [rad/s]
+ST_LAMI_MAIN = 13                   # warm start / last induced inflow ratio, main [-]
+ST_LAMI_TAIL = 14                   # same, tail [-]
+ST_SIZE = 15
+
+# --------------------------------------------------------------------------- controls
+CT_COLLECTIVE = 0     # main-rotor blade pitch at 0.75 R [rad]
+CT_LONGITUDINAL = 1   # B1 [rad], > 0 disc forward
+CT_LATERAL = 2        # A1 [rad], > 0 disc to starboard
+CT_PEDAL = 3          # tail-rotor blade pitch at 0.75 R [rad]
+CT_SIZE = 4
+
+# --------------------------------------------------------------------------- geometry layout
+G_HUB_MAIN = 0        # 3: main hub position, body [m]
+G_S_MAIN = 3          # 9: body->shaft rotation, row-major
+G_HUB_TAIL = 12       # 3
+G_S_TAIL = 15         # 9
+G_WING = 24           # 3: wing_ac
+G_STAB = 27           # 3: stabilator_ac
+G_FIN = 30            # 3: fin_ac
+G_SIZE = 33
+
+# --------------------------------------------------------------------------- tail/fin params
+TF_FIN_AREA = 0       # fin area blocked by the tail rotor [m^2]
+TF_DISC_AREA = 1      # tail-rotor disc area [m^2]
+TF_PUSHER = 2         # 1: pusher (fin on the inflow side)
+TF_K_BLOCK_PUSHER = 3
+TF_K_BLOCK_TRACTOR = 4
+TF_K_POWER = 5
+TF_K_WAKE_PUSHER = 6
+TF_K_WAKE_TRACTOR = 7
+TF_SIZE = 8
+
+# --------------------------------------------------------------------------- outputs
+OUT_FORCE = 0         # 3: total force, body [N]
+OUT_MOMENT = 3        # 3: total moment about the CG, body [N m]
+OUT_MAIN_POWER = 6    # main-rotor shaft power [W]
+OUT_TAIL_POWER = 7    # tail-rotor shaft power after the fin correction [W]
+OUT_MAIN_THRUST = 8   # [N]
+OUT_MAIN_VI = 9       # [m/s]
+OUT_MAIN_CHI = 10     # [rad]
+OUT_MAIN_KG = 11      # ground-effect factor [-]
+OUT_MAIN_A0 = 12      # coning [rad]
+OUT_MAIN_A1 = 13      # longitudinal flapping [rad]
+OUT_MAIN_B1 = 14      # lateral flapping [rad]
+OUT_MAIN_MU = 15      # [-]
+OUT_MAIN_CT = 16      # [-]
+OUT_TAIL_THRUST = 17  # net, after the fin correction [N]
+OUT_TAIL_VI = 18      # [m/s]
+OUT_DOWNLOAD = 19     # [N], positive down the shaft
+OUT_FUS_DRAG_X = 20   # fuselage force x, body [N]
+OUT_WING_LIFT_Z = 21  # wing force z, body [N]
+OUT_STAB_Z = 22       # stabilator force z, body [N]
+OUT_FIN_Y = 23        # fin force y, body [N]
+OUT_STAB_INCIDENCE = 24  # scheduled stabilator incidence [rad]
+OUT_STAB_ALPHA = 25   # stabilator angle of attack [rad]
+OUT_STAB_WAKE = 26    # main-rotor wake velocity at the stabilator, shaft z [m/s]
+OUT_FIN_WAKE = 27     # main-rotor wake velocity at the fin, shaft z [m/s]
+OUT_TR_FIN_WAKE = 28  # tail-rotor flow factor at the fin (information) [-]
+OUT_HUB_HEIGHT = 29   # main hub height above the runway [m]
+OUT_MAIN_MOMENT = 30  # 3: main-rotor hub moment, body [N m] (hinge offset etc.)
+OUT_AIRSPEED = 33     # true airspeed at the CG [m/s]
+OUT_SIZE_TOTAL = 34
+
+SCRATCH_SIZE = 2 * OUT_SIZE + FUS_OUT_SIZE + DL_OUT_SIZE + 3 * SF_OUT_SIZE + 2 * WK_OUT_SIZE
+
+
+@njit
+def _rot_to_body(s, o, x, y, z):
+    """S^T (x, y, z): shaft -> body with the row-major S at offset o of array s."""
+    bx = s[o + 0] * x + s[o + 3] * y + s[o + 6] * z
+    by = s[o + 1] * x + s[o + 4] * y + s[o + 7] * z
+    bz = s[o + 2] * x + s[o + 5] * y + s[o + 8] * z
+    return bx, by, bz
+
+
+@njit
+def _rot_to_shaft(s, o, x, y, z):
+    """S (x, y, z): body -> shaft."""
+    sx = s[o + 0] * x + s[o + 1] * y + s[o + 2] * z
+    sy = s[o + 3] * x + s[o + 4] * y + s[o + 5] * z
+    sz = s[o + 6] * x + s[o + 7] * y + s[o + 8] * z
+    return sx, sy, sz
+
+
+@njit
+def _point_air_velocity(st, rx, ry, rz):
+    """Velocity of a body point relative to the air, body axes: v_rel + omega x r."""
+    p, q, r = st[ST_P], st[ST_Q], st[ST_R]
+    return (st[ST_U] + q * rz - r * ry,
+            st[ST_V] + r * rx - p * rz,
+            st[ST_W] + p * ry - q * rx)
+
+
+@njit
+def _height(st, rx, ry, rz):
+    """Height of a body point above the runway [m]."""
+    return st[ST_Z] + st[ST_R20] * rx + st[ST_R21] * ry + st[ST_R22] * rz
+
+
+@njit
+def _add(out, rx, ry, rz, fx, fy, fz, mx, my, mz):
+    """Accumulate a force at body point r and a moment into the total about the CG."""
+    out[0] += fx
+    out[1] += fy
+    out[2] += fz
+    out[3] += ry * fz - rz * fy + mx
+    out[4] += rz * fx - rx * fz + my
+    out[5] += rx * fy - ry * fx + mz
+
+
+@njit(cache=True)
+def vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing, p_stab, p_fin, p_sched,
+                   p_wake, p_tf, scratch, out):
+    """Total rotor + airframe wrench on the fuselage for one step; writes ``out`` in place.
+
+    Parameters
+    ----------
+    st : float64[ST_SIZE]
+        State (see ST_*). ``st[ST_LAMI_MAIN]``/``st[ST_LAMI_TAIL]`` are read as the inflow
+        warm start and overwritten with the converged values.
+    ctl : float64[CT_SIZE]
+        Controls [rad] (see CT_*).
+    geo : float64[G_SIZE]
+        Geometry (see G_*).
+    p_main, p_tail : float64[P_SIZE]
+        Rotor parameters (``RotorParams.to_array()``).
+    p_fus, p_dl, p_wing, p_stab, p_fin, p_sched, p_wake : float64 arrays
+        Airframe parameter arrays of :mod:`mjroll.aero`.
+    p_tf : float64[TF_SIZE]
+        Tail-rotor / fin interaction parameters.
+    scratch : float64[SCRATCH_SIZE]
+        Work space.
+    out : float64[OUT_SIZE_TOTAL]
+        Force and moment (body, about the CG) and diagnostics (see OUT_*).
+    """
+    for i in range(OUT_SIZE_TOTAL):
+        out[i] = 0.0
+    rho = st[ST_RHO]
+    o_m = 0
+    o_t = o_m + OUT_SIZE
+    o_f = o_t + OUT_SIZE
+    o_d = o_f + FUS_OUT_SIZE
+    o_w = o_d + DL_OUT_SIZE
+    o_s = o_w + SF_OUT_SIZE
+    o_n = o_s + SF_OUT_SIZE
+    o_k = o_n + SF_OUT_SIZE
+    rm = scratch[o_m:o_t]
+    rt = scratch[o_t:o_f]
+    fo = scratch[o_f:o_d]
+    do = scratch[o_d:o_w]
+    wo = scratch[o_w:o_s]
+    so = scratch[o_s:o_n]
+    no = scratch[o_n:o_k]
+    ko = scratch[o_k:o_k + WK_OUT_SIZE]
+
+    # ---------------------------------------------------------------- main rotor
+    hx, hy, hz = geo[G_HUB_MAIN], geo[G_HUB_MAIN + 1], geo[G_HUB_MAIN + 2]
+    vx, vy, vz = _point_air_velocity(st, hx, hy, hz)
+    us, vs, ws = _rot_to_shaft(geo, G_S_MAIN, vx, vy, vz)
+    ps, qs, rs = _rot_to_shaft(geo, G_S_MAIN, st[ST_P], st[ST_Q], st[ST_R])
+    hub_h = _height(st, hx, hy, hz)
+    theta0 = ctl[CT_COLLECTIVE] - 0.75 * p_main[P_TWIST]
+    rotor_kernel(p_main, us, vs, ws, ps, qs, rs, theta0, ctl[CT_LATERAL], ctl[CT_LONGITUDINAL],
+                 rho, st[ST_OMEGA_MAIN], hub_h, st[ST_LAMI_MAIN], rm)
+    st[ST_LAMI_MAIN] = rm[OUT_LAMBDA_I]
+    fx, fy, fz = _rot_to_body(geo, G_S_MAIN, rm[OUT_FX], rm[OUT_FY], rm[OUT_FZ])
+    mx, my, mz = _rot_to_body(geo, G_S_MAIN, rm[OUT_MX], rm[OUT_MY], rm[OUT_MZ])
+    _add(out, hx, hy, hz, fx, fy, fz, mx, my, mz)
+    out[OUT_MAIN_MOMENT] = mx
+    out[OUT_MAIN_MOMENT + 1] = my
+    out[OUT_MAIN_MOMENT + 2] = mz
+    v_i = rm[OUT_VI]
+    chi = rm[OUT_CHI]
+    radius = p_main[P_RADIUS]
+
+    # download: along -z_shaft at the centroid below the hub
+    download_force(v_i, chi, rho, radius, p_dl, do)
+    dfx, dfy, dfz = _rot_to_body(geo, G_S_MAIN, 0.0, 0.0, -do[DL_OUT_FORCE])
+    depth = p_dl[DL_DEPTH]
+    cx, cy, cz = _rot_to_body(geo, G_S_MAIN, 0.0, 0.0, -depth)
+    _add(out, hx + cx, hy + cy, hz + cz, dfx, dfy, dfz, 0.0, 0.0, 0.0)
+
+    # wake direction in the hub plane (the wake trails opposite to the hub motion)
+    vin = math.sqrt(us * us + vs * vs)
+    if vin > 1e-6:
+        cw = us / vin
+        sw = vs / vin
+    else:
+        cw = 1.0
+        sw = 0.0
+
+    # ---------------------------------------------------------------- tail rotor
+    tx, ty, tz = geo[G_HUB_TAIL], geo[G_HUB_TAIL + 1], geo[G_HUB_TAIL + 2]
+    vx, vy, vz = _point_air_velocity(st, tx, ty, tz)
+    ut, vt, wt = _rot_to_shaft(geo, G_S_TAIL, vx, vy, vz)
+    pt, qt, rt_ = _rot_to_shaft(geo, G_S_TAIL, st[ST_P], st[ST_Q], st[ST_R])
+    theta0_t = ctl[CT_PEDAL] - 0.75 * p_tail[P_TWIST]
+    rotor_kernel(p_tail, ut, vt, wt, pt, qt, rt_, theta0_t, 0.0, 0.0, rho, st[ST_OMEGA_TAIL],
+                 1e9, st[ST_LAMI_TAIL], rt)
+    st[ST_LAMI_TAIL] = rt[OUT_LAMBDA_I]
+    t_gross = rt[OUT_T]
+    t_net, p_net, fin_wake = tail_rotor_fin_correction(
+        t_gross, rt[OUT_POWER], rt[OUT_VI], math.sqrt(ut * ut + vt * vt), p_tf[TF_FIN_AREA],
+        p_tf[TF_DISC_AREA], p_tf[TF_PUSHER] > 0.5, p_tf[TF_K_BLOCK_PUSHER],
+        p_tf[TF_K_BLOCK_TRACTOR], p_tf[TF_K_POWER], p_tf[TF_K_WAKE_PUSHER],
+        p_tf[TF_K_WAKE_TRACTOR])
+    # the blockage acts on the thrust only: scale the hub force along z_s by t_net / t_gross
+    fz_t = rt[OUT_FZ]
+    if t_gross != 0.0:
+        fz_t = fz_t * (t_net / t_gross)
+    fx, fy, fz = _rot_to_body(geo, G_S_TAIL, rt[OUT_FX], rt[OUT_FY], fz_t)
+    mx, my, mz = _rot_to_body(geo, G_S_TAIL, rt[OUT_MX], rt[OUT_MY], rt[OUT_MZ])
+    _add(out, tx, ty, tz, fx, fy, fz, mx, my, mz)
+
+    # ---------------------------------------------------------------- fuselage (at the CG)
+    ux, uy, uz = st[ST_U], st[ST_V], st[ST_W]
+    fuselage_force(-ux, -uy, -uz, rho, p_fus, fo)
+    _add(out, 0.0, 0.0, 0.0, fo[0], fo[1], fo[2], fo[3], fo[4], fo[5])
+    airspeed = math.sqrt(ux * ux + uy * uy + uz * uz)
+
+    # ---------------------------------------------------------------- wing (free stream)
+    wx, wy, wz = geo[G_WING], geo[G_WING + 1], geo[G_WING + 2]
+    vx, vy, vz = _point_air_velocity(st, wx, wy, wz)
+    surface_force(-vx, -vy, -vz, rho, _height(st, wx, wy, wz), 0.0, p_wing, wo)
+    _add(out, wx, wy, wz, wo[0], wo[1], wo[2], wo[3], wo[4], wo[5])
+
+    # ---------------------------------------------------------------- stabilator (+ wake)
+    sx, sy, sz = geo[G_STAB], geo[G_STAB + 1], geo[G_STAB + 2]
+    px, py, pz = _rot_to_shaft(geo, G_S_MAIN, sx - hx, sy - hy, sz - hz)
+    wake_velocity(cw * px + sw * py, -sw * px + cw * py, pz, chi, v_i, radius, p_wake, ko)
+    v_wake_s = ko[WK_OUT_VZ]
+    ax, ay, az = _rot_to_body(geo, G_S_MAIN, 0.0, 0.0, v_wake_s)
+    vx, vy, vz = _point_air_velocity(st, sx, sy, sz)
+    incidence = stabilator_incidence(airspeed * math.sqrt(rho / RHO0), p_sched)
+    surface_force(ax - vx, ay - vy, az - vz, rho, _height(st, sx, sy, sz), incidence, p_stab, so)
+    _add(out, sx, sy, sz, so[0], so[1], so[2], so[3], so[4], so[5])
+
+    # ---------------------------------------------------------------- fin (+ wake)
+    nx, ny, nz = geo[G_FIN], geo[G_FIN + 1], geo[G_FIN + 2]
+    px, py, pz = _rot_to_shaft(geo, G_S_MAIN, nx - hx, ny - hy, nz - hz)
+    wake_velocity(cw * px + sw * py, -sw * px + cw * py, pz, chi, v_i, radius, p_wake, ko)
+    v_wake_f = ko[WK_OUT_VZ]
+    ax, ay, az = _rot_to_body(geo, G_S_MAIN, 0.0, 0.0, v_wake_f)
+    vx, vy, vz = _point_air_velocity(st, nx, ny, nz)
+    surface_force(ax - vx, ay - vy, az - vz, rho, 1e9, 0.0, p_fin, no)
+    _add(out, nx, ny, nz, no[0], no[1], no[2], no[3], no[4], no[5])
+
+    # ---------------------------------------------------------------- diagnostics
+    out[OUT_MAIN_POWER] = rm[OUT_POWER]
+    out[OUT_TAIL_POWER] = p_net
+    out[OUT_MAIN_THRUST] = rm[OUT_T]
+    out[OUT_MAIN_VI] = v_i
+    out[OUT_MAIN_CHI] = chi
+    out[OUT_MAIN_KG] = rm[OUT_KG]
+    out[OUT_MAIN_A0] = rm[OUT_A0]
+    out[OUT_MAIN_A1] = rm[OUT_A1]
+    out[OUT_MAIN_B1] = rm[OUT_B1]
+    out[OUT_MAIN_MU] = rm[OUT_MU]
+    out[OUT_MAIN_CT] = rm[OUT_CT]
+    out[OUT_TAIL_THRUST] = t_net
+    out[OUT_TAIL_VI] = rt[OUT_VI]
+    out[OUT_DOWNLOAD] = do[DL_OUT_FORCE]
+    out[OUT_FUS_DRAG_X] = fo[0]
+    out[OUT_WING_LIFT_Z] = wo[2]
+    out[OUT_STAB_Z] = so[2]
+    out[OUT_FIN_Y] = no[1]
+    out[OUT_STAB_INCIDENCE] = incidence
+    out[OUT_STAB_ALPHA] = so[SF_OUT_ALPHA]
+    out[OUT_STAB_WAKE] = v_wake_s
+    out[OUT_FIN_WAKE] = v_wake_f
+    out[OUT_TR_FIN_WAKE] = fin_wake
+    out[OUT_HUB_HEIGHT] = hub_h
+    out[OUT_AIRSPEED] = airspeed
+    _ = SF_OUT_CL  # (kept for callers that read surface coefficients from the scratch)
+
+
+@njit(cache=True)
+def flight_wrench(qpos, qvel, rq, rv, wind, st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing,
+                  p_stab, p_fin, p_sched, p_wake, p_tf, scratch, out, force_acc, moment_acc):
+    """One step of the force model straight from MuJoCo's ``qpos``/``qvel``.
+
+    Fills ``st`` (body-axis velocity relative to the air ``R^T (v - wind)``, body rates, CG
+    height, third row of R) from the free joint at ``qpos[rq:rq+7]``, ``qvel[rv:rv+6]``
+    (world-frame linear, body-frame angular velocity), runs :func:`vehicle_wrench`, and adds
+    the force and moment (body axes, about the CG) to ``force_acc`` and ``moment_acc``.
+    ``st[ST_RHO]`` and the rotor speeds are left as the caller set them.
+    """
+    w = qpos[rq + 3]
+    x = qpos[rq + 4]
+    y = qpos[rq + 5]
+    z = qpos[rq + 6]
+    r00 = 1.0 - 2.0 * (y * y + z * z)
+    r01 = 2.0 * (x * y - w * z)
+    r02 = 2.0 * (x * z + w * y)
+    r10 = 2.0 * (x * y + w * z)
+    r11 = 1.0 - 2.0 * (x * x + z * z)
+    r12 = 2.0 * (y * z - w * x)
+    r20 = 2.0 * (x * z - w * y)
+    r21 = 2.0 * (y * z + w * x)
+    r22 = 1.0 - 2.0 * (x * x + y * y)
+    vx = qvel[rv] - wind[0]
+    vy = qvel[rv + 1] - wind[1]
+    vz = qvel[rv + 2] - wind[2]
+    st[ST_U] = r00 * vx + r10 * vy + r20 * vz
+    st[ST_V] = r01 * vx + r11 * vy + r21 * vz
+    st[ST_W] = r02 * vx + r12 * vy + r22 * vz
+    st[ST_P] = qvel[rv + 3]
+    st[ST_Q] = qvel[rv + 4]
+    st[ST_R] = qvel[rv + 5]
+    st[ST_Z] = qpos[rq + 2]
+    st[ST_R20] = r20
+    st[ST_R21] = r21
+    st[ST_R22] = r22
+    vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing, p_stab, p_fin, p_sched,
+                   p_wake, p_tf, scratch, out)
+    for i in range(3):
+        force_acc[i] += out[OUT_FORCE + i]
+        moment_acc[i] += out[OUT_MOMENT + i]
+
+
+# =========================================================================== data file
+class AircraftDataError(ValueError):
+    """A bad aircraft data file: the message names the file, key, value and what is allowed."""
+
+
+# Unit suffixes of the data-file keys -> factor into SI. Longest suffix first.
+_SUFFIXES = (
+    ("_n_m_s_per_rad", 1.0), ("_n_m_per_rad", 1.0), ("_m3_per_rad", 1.0),
+    ("_m2_per_rad", 1.0), ("_rad_per_s", 1.0), ("_per_rad", 1.0), ("_kg_m2", 1.0),
+    ("_kg_m", 1.0), ("_ft2", units.FT * units.FT), ("_shp", units.HP), ("_deg", units.DEG),
+    ("_rad", 1.0), ("_m3", 1.0), ("_m2", 1.0), ("_kg", 1.0), ("_kt", units.KT), ("_s", 1.0),
+    ("_m", 1.0),
+)
+# Documentation-only keys: kept in the file for the reader; checked elsewhere or informative.
+_INFO_KEYS = {
+    "main_rotor": {"rotation", "ground_effect_model", "shaft_tilt_forward_rad",
+                   "hub_height_static_m", "hub_above_cg_m"},
+    "tail_rotor": {"cant_rad", "rotation"},
+    "tail_rotor_fin_interaction": {"configuration"},
+    "ground_effect_surfaces": {"model", "applies_to"},
+    "engine": set(),
+}
+_GRADES = {"A", "B", "C", "E"}
+
+
+def _strip_suffix(key):
+    for suffix, factor in _SUFFIXES:
+        if key.endswith(suffix):
+            return key[: -len(suffix)], factor
+    return key, 1.0
+
+
+@dataclass(frozen=True)
+class AircraftData:
+    """Every force-model parameter of one aircraft, SI, with where it came from.
+
+    ``provenance`` maps ``section.key`` to the entry's dict (grade, source, why,
+    calibrated_to) for reports and tests.
+    """
+
+    main_rotor: RotorParams
+    tail_rotor: RotorParams
+    fuselage: FuselageParams
+    download: DownloadParams
+    wing: SurfaceParams
+    stabilator: SurfaceParams
+    fin: SurfaceParams
+    schedule: StabilatorScheduleParams
+    wake: WakeParams
+    tail_fin: dict
+    engine: EngineParams
+    source: str = ""
+    provenance: dict = field(default_factory=dict, repr=False)
+
+
+def default_aircraft_path() -> Path:
+    """Path of the bundled ``apache.yaml`` (source tree or installed wheel)."""
+    here = Path(__file__).resolve().parent
+    for cand in (here.parent / "assets" / "apache.yaml", here / "_assets" / "apache.yaml"):
+        if cand.is_file():
+            return cand
+    raise FileNotFoundError("apache.yaml not found next to the package")
+
+
+def _section(raw, name, path):
+    sec = raw.get(name)
+    if not isinstance(sec, dict):
+        raise AircraftDataError(f"{path}: section '{name}' is missing or not a mapping")
+    return sec
+
+
+def _entry_value(path, section, key, entry, provenance):
+    where = f"{path}: {section}.{key}"
+    if not isinstance(entry, dict) or "value" not in entry:
+        raise AircraftDataError(f"{where}: expected a mapping with 'value', 'grade' and "
+                                f"'source', got {entry!r}")
+    grade = entry.get("grade")
+    if grade not in _GRADES:
+        raise AircraftDataError(f"{where}: grade {grade!r} is not one of A, B, C, E")
+    if "source" not in entry:
+        raise AircraftDataError(f"{where}: no 'source'")
+    if grade == "E" and not ("why" in entry or "calibrated_to" in entry):
+        raise AircraftDataError(f"{where}: an estimate (grade E) must say 'why' or 'calibrated_to'")
+    provenance[f"{section}.{key}"] = entry
+    return entry["value"]
+
+
+def _fields_from(path, raw, section, cls, provenance, extra_ok=(), skip=()):
+    sec = _section(raw, section, path)
+    names = {f.name for f in fields(cls)}
+    kwargs = {}
+    info = _INFO_KEYS.get(section, set())
+    for key, entry in sec.items():
+        if key in skip:
+            continue
+        value = _entry_value(path, section, key, entry, provenance)
+        if key in info or key in extra_ok:
+            continue
+        name, factor = _strip_suffix(key)
+        if name not in names:
+            raise AircraftDataError(
+                f"{path}: {section}.{key} is not a known parameter; allowed: "
+                f"{', '.join(sorted(names))} (with a unit suffix) or {sorted(info)}")
+        default = next(f.default for f in fields(cls) if f.name == name)
+        if isinstance(default, bool):
+            if not isinstance(value, bool):
+                raise AircraftDataError(f"{path}: {section}.{key}: value {value!r}; allowed: "
+                                        "true or false")
+            kwargs[name] = value
+            continue
+        if (isinstance(value, bool) or not isinstance(value, (int, float))
+                or not math.isfinite(value)):
+            raise AircraftDataError(f"{path}: {section}.{key}: value {value!r}; allowed: a "
+                                    "finite number")
+        kwargs[name] = value * factor if not name.endswith("_pct") else value
+    try:
+        return cls(**kwargs)
+    except (TypeError, ValueError) as exc:
+        raise AircraftDataError(f"{path}: section '{section}': {exc}") from None
+
+
+def load_aircraft_data(path=None) -> AircraftData:
+    """Read an aircraft data file (``assets/apache.yaml`` by default) into :class:`AircraftData`.
+
+    Every entry is ``{value, grade, source}``; grade-E entries also carry ``why`` or
+    ``calibrated_to``. Keys carry their unit suffix and are converted to SI here. Errors name
+    the file, the key, the value and what is allowed.
+    """
+    path = Path(path) if path is not None else default_aircraft_path()
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise AircraftDataError(f"{path}: cannot read ({exc.strerror})") from None
+    except yaml.YAMLError as exc:
+        raise AircraftDataError(f"{path}: not valid YAML ({exc})") from None
+    if not isinstance(raw, dict):
+        raise AircraftDataError(f"{path}: expected a mapping of sections")
+    prov: dict = {}
+    main = _fields_from(path, raw, "main_rotor", RotorParams, prov)
+    tail = _fields_from(path, raw, "tail_rotor", RotorParams, prov)
+    fus = _fields_from(path, raw, "fuselage", FuselageParams, prov)
+    dl = _fields_from(path, raw, "download", DownloadParams, prov)
+    wing = _fields_from(path, raw, "wing", SurfaceParams, prov)
+    stab_sec = _section(raw, "stabilator", path)
+    stab = _fields_from(path, raw, "stabilator", SurfaceParams, prov, skip=("schedule",))
+    if not isinstance(stab_sec.get("schedule"), dict):
+        raise AircraftDataError(f"{path}: stabilator.schedule is missing or not a mapping")
+    sched = _fields_from(path, {"stabilator.schedule": stab_sec["schedule"]},
+                         "stabilator.schedule", StabilatorScheduleParams, prov)
+    fin = _fields_from(path, raw, "fin", SurfaceParams, prov)
+    fin = SurfaceParams(**{**{f.name: getattr(fin, f.name) for f in fields(SurfaceParams)},
+                           "vertical": True})
+    wake = _fields_from(path, raw, "wake", WakeParams, prov)
+    tf_sec = _section(raw, "tail_rotor_fin_interaction", path)
+    tail_fin = {}
+    for key, entry in tf_sec.items():
+        value = _entry_value(path, "tail_rotor_fin_interaction", key, entry, prov)
+        name, factor = _strip_suffix(key)
+        tail_fin[name] = value * factor if isinstance(value, (int, float)) and not isinstance(value, bool) else value
+    if tail_fin.get("configuration") not in ("pusher", "tractor"):
+        raise AircraftDataError(f"{path}: tail_rotor_fin_interaction.configuration "
+                                f"{tail_fin.get('configuration')!r}; allowed: pusher, tractor")
+    for key in ("fin_area_blocked", "k_block_pusher", "k_block_tractor", "k_power",
+                "k_wake_pusher", "k_wake_tractor"):
+        if key not in tail_fin:
+            raise AircraftDataError(f"{path}: tail_rotor_fin_interaction.{key} is missing")
+    for key, entry in _section(raw, "ground_effect_surfaces", path).items():
+        _entry_value(path, "ground_effect_surfaces", key, entry, prov)
+    engine = _fields_from(path, raw, "engine", EngineParams, prov)
+    return AircraftData(main, tail, fus, dl, wing, stab, fin, sched, wake, tail_fin, engine,
+                        source=str(path), provenance=prov)
+
+
+# =========================================================================== model object
+class ForceModel:
+    """Parameter arrays, geometry and preallocated buffers for :func:`vehicle_wrench`.
+
+    Parameters
+    ----------
+    data : AircraftData
+        Force-model parameters.
+    geometry : dict
+        Body-frame geometry from the MJCF: ``main_hub`` (3,), ``main_shaft`` (3, 3)
+        body->shaft rotation, ``tail_hub``, ``tail_shaft``, ``wing``, ``stabilator``, ``fin``.
+
+    Write ``state`` and ``controls`` (see ST_*, CT_*), call :meth:`evaluate`, read ``out``.
+    """
+
+    def __init__(self, data: AircraftData, geometry: dict):
+        self.data = data
+        self.p_main = data.main_rotor.to_array()
+        self.p_tail = data.tail_rotor.to_array()
+        self.p_fus = data.fuselage.to_array()
+        self.p_dl = data.download.to_array()
+        self.p_wing = data.wing.to_array()
+        self.p_stab = data.stabilator.to_array()
+        self.p_fin = data.fin.to_array()
+        self.p_sched = data.schedule.to_array()
+        self.p_wake = data.wake.to_array()
+        tf = data.tail_fin
+        self.p_tf = np.array([
+            tf["fin_area_blocked"], data.tail_rotor.disc_area,
+            1.0 if tf["configuration"] == "pusher" else 0.0, tf["k_block_pusher"],
+            tf["k_block_tractor"], tf["k_power"], tf["k_wake_pusher"], tf["k_wake_tractor"],
+        ], dtype=np.float64)
+        g = np.zeros(G_SIZE)
+        g[G_HUB_MAIN:G_HUB_MAIN + 3] = geometry["main_hub"]
+        g[G_S_MAIN:G_S_MAIN + 9] = np.asarray(geometry["main_shaft"], float).reshape(9)
+        g[G_HUB_TAIL:G_HUB_TAIL + 3] = geometry["tail_hub"]
+        g[G_S_TAIL:G_S_TAIL + 9] = np.asarray(geometry["tail_shaft"], float).reshape(9)
+        g[G_WING:G_WING + 3] = geometry["wing"]
+        g[G_STAB:G_STAB + 3] = geometry["stabilator"]
+        g[G_FIN:G_FIN + 3] = geometry["fin"]
+        self.geometry = g
+        self.state = np.zeros(ST_SIZE)
+        self.state[ST_R22] = 1.0
+        self.state[ST_RHO] = RHO0
+        self.state[ST_OMEGA_MAIN] = data.main_rotor.omega_nominal
+        self.state[ST_OMEGA_TAIL] = data.tail_rotor.omega_nominal
+        self.controls = np.zeros(CT_SIZE)
+        self.scratch = np.zeros(SCRATCH_SIZE)
+        self.out = np.zeros(OUT_SIZE_TOTAL)
+        self._args = (self.state, self.controls, self.geometry, self.p_main, self.p_tail,
+                      self.p_fus, self.p_dl, self.p_wing, self.p_stab, self.p_fin, self.p_sched,
+                      self.p_wake, self.p_tf, self.scratch, self.out)
+
+    def evaluate(self) -> np.ndarray:
+        """Run the kernel on the current ``state`` and ``controls``; returns ``out``."""
+        vehicle_wrench(*self._args)
+        return self.out
+
+    def reset_inflow(self) -> None:
+        """Forget the inflow warm start (a new run)."""
+        self.state[ST_LAMI_MAIN] = 0.0
+        self.state[ST_LAMI_TAIL] = 0.0

@@ -1,0 +1,683 @@
+"""Report figures for roll-on takeoff runs (PNG, edge units ft / kt / deg / % only).
+
+Every input is in SI, as everywhere inside mjroll; the conversion to report units happens
+here, next to the axis label that names the unit. matplotlib is imported lazily inside the
+functions (with the non-interactive Agg backend), so ``import mjroll.plots`` is cheap and
+never needs a display. Figures are built on :class:`matplotlib.figure.Figure` directly,
+not through pyplot, so no global figure state is created or leaked.
+
+Functions
+---------
+plot_takeoff
+    Continued roll-on takeoff time histories, 7 x 2 panels (the paper's Fig. 5 layout).
+plot_power_curve
+    Torque required against true airspeed, with optional rating lines.
+plot_trajectories
+    Minimum wheel height and airspeed against distance for several runs.
+plot_optimum
+    Continued-takeoff distance and optimal CDP height against liftoff speed (Fig. 9).
+"""
+
+from pathlib import Path
+
+import numpy as np
+
+from mjroll.units import DEG, FPM, FT, KT
+
+__all__ = ["plot_takeoff", "plot_power_curve", "plot_trajectories", "plot_optimum"]
+
+NOT_RECORDED = "not recorded"
+HEIGHT_35FT = 35.0 * FT  # [m] the Category A screen height
+
+# (history key(s), panel label, SI -> edge-unit divisor); column-major order, (a)-(g) on the
+# left, (h)-(n) on the right, as in the paper's Fig. 5.
+_TAKEOFF_PANELS = (
+    (("collective",), "collective [deg]", DEG),
+    (("torque",), "torque [%]", 0.01),
+    (("longitudinal_cyclic",), "longitudinal cyclic [deg]", DEG),
+    (("tas",), "true airspeed [kt]", KT),
+    (("pitch",), "pitch [deg]", DEG),
+    (("wheel_height_left", "wheel_height_right"), "main-gear wheel height [ft]", FT),
+    (("wheel_height_tail",), "tail wheel height [ft]", FT),
+    (("climb_rate",), "rate of climb [ft/min]", FPM),
+    (("x",), "distance [ft]", FT),
+    (("lateral_cyclic",), "lateral cyclic [deg]", DEG),
+    (("pedal",), "pedal (tail-rotor collective) [deg]", DEG),
+    (("roll",), "roll [deg]", DEG),
+    (("yaw",), "yaw [deg]", DEG),
+    (("y",), "lateral drift [ft]", FT),
+)
+_LINE_LABELS = {"wheel_height_left": "left", "wheel_height_right": "right"}
+_ROWS, _COLS = 7, 2
+
+
+# --------------------------------------------------------------------------------------------
+# helpers
+# --------------------------------------------------------------------------------------------
+
+
+def _new_figure(figsize):
+    """Return a new matplotlib Figure, selecting the Agg backend on first use.
+
+    Parameters
+    ----------
+    figsize : tuple of float
+        Figure size (width, height) [in].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        A figure not registered with pyplot.
+    """
+    import matplotlib
+
+    # Only choose the backend when pyplot has not been imported yet: switching it later
+    # would close the caller's open figures. Figure.savefig works under any backend.
+    if not hasattr(matplotlib, "pyplot"):
+        try:
+            matplotlib.use("Agg", force=False)
+        except Exception:  # noqa: BLE001 - a backend that is already set is fine
+            pass
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=figsize, layout="constrained")
+
+
+def _save(fig, out_path, dpi):
+    """Write ``fig`` as PNG to ``out_path``, creating parent directories.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        Figure to write.
+    out_path : str or os.PathLike
+        Destination file.
+    dpi : float
+        Resolution [dots per inch].
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+    """
+    path = Path(out_path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi, format="png")
+    return path
+
+
+def _channel(history, key, n=None):
+    """Return one history channel as a 1-D float array, or None when it is not usable.
+
+    Parameters
+    ----------
+    history : mapping or None
+        Time-history dict.
+    key : str
+        Channel name.
+    n : int, optional
+        Required length; a channel of another length counts as not recorded.
+
+    Returns
+    -------
+    numpy.ndarray or None
+        The channel, or None when missing, not numeric, not 1-D or of the wrong length.
+    """
+    if not history:
+        return None
+    value = history.get(key)
+    if value is None:
+        return None
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if arr.ndim != 1 or (n is not None and arr.shape[0] != n):
+        return None
+    return arr
+
+
+def _time_axis(history):
+    """Return the time vector [s] and its axis label.
+
+    Falls back to the sample index when ``time`` is not recorded.
+
+    Parameters
+    ----------
+    history : mapping or None
+        Time-history dict.
+
+    Returns
+    -------
+    tuple of (numpy.ndarray, str)
+        Abscissa values and axis label.
+    """
+    t = _channel(history, "time")
+    if t is not None:
+        return t, "time [s]"
+    n = 0
+    for value in (history or {}).values():
+        try:
+            arr = np.asarray(value)
+        except Exception:  # noqa: BLE001 - anything unreadable is just skipped
+            continue
+        if arr.ndim == 1:
+            n = max(n, arr.shape[0])
+    return np.arange(n, dtype=float), "sample [-]"
+
+
+def _phase_changes(history, t):
+    """Return the (time, name) pairs at which the phase starts, including the first phase.
+
+    Parameters
+    ----------
+    history : mapping or None
+        Time-history dict; ``phase`` is an array of str.
+    t : numpy.ndarray
+        Time vector [s].
+
+    Returns
+    -------
+    list of tuple of (float, str, bool)
+        Start time [s], phase name and whether it is a change (False for the first phase).
+    """
+    phase = (history or {}).get("phase")
+    if phase is None:
+        return []
+    try:
+        names = [str(p) for p in np.asarray(phase, dtype=object).ravel()]
+    except Exception:  # noqa: BLE001
+        return []
+    if len(names) != len(t) or not names:
+        return []
+    out = []
+    for i, name in enumerate(names):
+        if (i == 0 or name != names[i - 1]) and np.isfinite(t[i]):
+            out.append((float(t[i]), name, i > 0))
+    return out
+
+
+def _not_recorded(ax):
+    """Write "not recorded" in the middle of an empty panel.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Panel to mark.
+    """
+    ax.text(0.5, 0.5, NOT_RECORDED, transform=ax.transAxes, ha="center", va="center",
+            color="0.5", fontsize=9, style="italic")
+
+
+def _finite(*arrays):
+    """Return a mask of samples finite in every array.
+
+    Parameters
+    ----------
+    *arrays : numpy.ndarray
+        Equal-length arrays.
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        True where all arrays are finite.
+    """
+    mask = np.ones(len(arrays[0]), dtype=bool)
+    for a in arrays:
+        mask &= np.isfinite(a)
+    return mask
+
+
+def _panel_letter(i):
+    """Return the panel tag "(a)", "(b)", ... for index ``i``."""
+    return f"({chr(ord('a') + i)})"
+
+
+# --------------------------------------------------------------------------------------------
+# takeoff time histories (Fig. 5)
+# --------------------------------------------------------------------------------------------
+
+
+def _takeoff_figure(history, *, title=None, toss=None, cdp_height=None):
+    """Build the 7 x 2 panel time-history figure of a continued roll-on takeoff.
+
+    Parameters
+    ----------
+    history : mapping
+        Equal-length numpy arrays in SI: ``time`` [s], ``collective``,
+        ``longitudinal_cyclic``, ``lateral_cyclic``, ``pedal`` [rad], ``torque``
+        [fraction, 1.0 = 100 %], ``tas`` [m/s], ``pitch``, ``roll``, ``yaw`` [rad],
+        ``wheel_height_left``, ``wheel_height_right``, ``wheel_height_tail`` [m],
+        ``climb_rate`` [m/s], ``x``, ``y`` [m] and ``phase`` (array of str). Missing
+        channels give an empty panel reading "not recorded"; NaN samples are allowed.
+    title : str, optional
+        Figure title.
+    toss : float, optional
+        Takeoff safety speed V_TOSS [m/s], drawn dashed on the airspeed panel.
+    cdp_height : float, optional
+        Critical decision point height [m], drawn dashed on the tail-wheel panel.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Figure with 14 axes in panel order (a)-(n): (a)-(g) in the left column, (h)-(n)
+        in the right column; each panel's title is its label, e.g. "(a) collective [deg]".
+    """
+    t, t_label = _time_axis(history)
+    n = len(t)
+    fig = _new_figure((11.0, 15.0))
+    spec = fig.add_gridspec(_ROWS, _COLS)
+    # created column-major, so fig.axes[i] is panel i: (a)-(g) left, (h)-(n) right
+    axes = []
+    for c in range(_COLS):
+        for r in range(_ROWS):
+            ax = fig.add_subplot(spec[r, c], sharex=axes[0] if axes else None)
+            if r < _ROWS - 1:
+                ax.tick_params(labelbottom=False)
+            axes.append(ax)
+    grid = np.array(axes, dtype=object).reshape(_COLS, _ROWS).T
+    changes = _phase_changes(history, t)
+
+    for i, (ax, (keys, label, unit)) in enumerate(zip(axes, _TAKEOFF_PANELS)):
+        ax.set_title(f"{_panel_letter(i)} {label}", loc="left", fontsize=9)
+        ax.grid(True, alpha=0.3)
+        ax.tick_params(labelsize=8)
+        plotted = 0
+        for key in keys:
+            y = _channel(history, key, n)
+            if y is None:
+                continue
+            ax.plot(t, y / unit, lw=1.2, label=_LINE_LABELS.get(key, key))
+            plotted += 1
+        if plotted == 0:
+            _not_recorded(ax)
+        elif len(keys) > 1:
+            ax.legend(fontsize=7, loc="best")
+        if keys == ("tas",) and toss is not None and np.isfinite(toss):
+            ax.axhline(toss / KT, color="k", ls="--", lw=0.9)
+            ax.annotate("TOSS", xy=(0.99, toss / KT), xycoords=("axes fraction", "data"),
+                        ha="right", va="bottom", fontsize=7)
+        if keys == ("wheel_height_tail",):
+            ax.axhline(HEIGHT_35FT / FT, color="k", ls="--", lw=0.9)
+            ax.annotate("35 ft", xy=(0.99, HEIGHT_35FT / FT),
+                        xycoords=("axes fraction", "data"), ha="right", va="bottom",
+                        fontsize=7)
+            if cdp_height is not None and np.isfinite(cdp_height):
+                ax.axhline(cdp_height / FT, color="tab:red", ls="--", lw=0.9)
+                ax.annotate("CDP", xy=(0.99, cdp_height / FT),
+                            xycoords=("axes fraction", "data"), ha="right", va="bottom",
+                            fontsize=7, color="tab:red")
+        for tc, _name, is_change in changes:
+            if is_change:
+                ax.axvline(tc, color="0.35", ls=":", lw=0.9)
+
+    for c in range(_COLS):
+        top = grid[0, c]
+        for tc, name, _is_change in changes:
+            top.annotate(name, xy=(tc, 0.97), xycoords=("data", "axes fraction"),
+                         xytext=(2, 0), textcoords="offset points", rotation=90,
+                         ha="left", va="top", fontsize=7, color="0.25")
+        grid[_ROWS - 1, c].set_xlabel(t_label, fontsize=9)
+    if n and np.any(np.isfinite(t)):
+        lo, hi = np.nanmin(t), np.nanmax(t)
+        if hi > lo:
+            axes[0].set_xlim(lo, hi)
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def plot_takeoff(history, out_path, *, title=None, toss=None, cdp_height=None, dpi=110):
+    """Write the continued roll-on takeoff time histories as one multi-panel PNG.
+
+    The layout follows the paper's Fig. 5: 7 rows x 2 columns against a shared time axis,
+    (a) collective [deg], (b) torque [%], (c) longitudinal cyclic [deg], (d) true airspeed
+    [kt], (e) pitch [deg], (f) main-gear wheel heights [ft], (g) tail wheel height [ft],
+    (h) rate of climb [ft/min], (i) distance [ft], (j) lateral cyclic [deg], (k) pedal
+    [deg], (l) roll [deg], (m) yaw [deg], (n) lateral drift [ft]. Phase changes are
+    dotted vertical lines in every panel, named in the top panels.
+
+    Parameters
+    ----------
+    history : mapping
+        Equal-length numpy arrays in SI (see :func:`_takeoff_figure` for the keys).
+        Missing channels give an empty "not recorded" panel; NaN samples are allowed.
+    out_path : str or os.PathLike
+        PNG file to write; parent directories are created.
+    title : str, optional
+        Figure title.
+    toss : float, optional
+        Takeoff safety speed V_TOSS [m/s], dashed on panel (d).
+    cdp_height : float, optional
+        Critical decision point height [m], dashed on panel (g) with the 35 ft line.
+    dpi : float, optional
+        Resolution [dots per inch].
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+    """
+    fig = _takeoff_figure(history, title=title, toss=toss, cdp_height=cdp_height)
+    return _save(fig, out_path, dpi)
+
+
+# --------------------------------------------------------------------------------------------
+# power curve
+# --------------------------------------------------------------------------------------------
+
+
+def plot_power_curve(curves, out_path, *, title=None, ratings=None, dpi=110):
+    """Write torque required [%] against true airspeed [kt] as a PNG.
+
+    Parameters
+    ----------
+    curves : list of dict
+        Each ``{"label": str, "speed": ndarray [m/s], "torque": ndarray [fraction]}``,
+        NaN where there is no trim. Curves with missing or mismatched arrays are skipped.
+    out_path : str or os.PathLike
+        PNG file to write; parent directories are created.
+    title : str, optional
+        Figure title.
+    ratings : dict of str to float, optional
+        Rating label -> torque [fraction], drawn as horizontal dashed lines, e.g.
+        ``{"takeoff 100 %": 1.0, "OEI contingency 61 %": 0.61}``.
+    dpi : float, optional
+        Resolution [dots per inch].
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+    """
+    fig = _new_figure((7.0, 4.8))
+    ax = fig.subplots()
+    plotted = 0
+    for k, curve in enumerate(curves or []):
+        v = _channel(curve, "speed")
+        q = _channel(curve, "torque")
+        if v is None or q is None or len(v) != len(q):
+            continue
+        label = str(curve.get("label", f"curve {k + 1}"))
+        ax.plot(v / KT, q / 0.01, marker=".", ms=4, lw=1.4, label=label)
+        plotted += 1
+    for j, (label, value) in enumerate((ratings or {}).items()):
+        if value is None or not np.isfinite(value):
+            continue
+        ax.axhline(value / 0.01, ls="--", lw=1.0, color=f"C{(plotted + j) % 10}",
+                   label=str(label))
+    if plotted == 0:
+        _not_recorded(ax)
+    ax.set_xlabel("true airspeed [kt]")
+    ax.set_ylabel("torque required [%]")
+    ax.grid(True, alpha=0.3)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8, loc="best")
+    if title:
+        ax.set_title(title)
+    return _save(fig, out_path, dpi)
+
+
+# --------------------------------------------------------------------------------------------
+# trajectories
+# --------------------------------------------------------------------------------------------
+
+
+def _min_wheel_height(history):
+    """Return the lowest of the recorded wheel heights at each sample [m], or None.
+
+    Parameters
+    ----------
+    history : mapping
+        Time-history dict with ``wheel_height_left``, ``wheel_height_right`` and/or
+        ``wheel_height_tail`` [m].
+
+    Returns
+    -------
+    numpy.ndarray or None
+        Sample-wise minimum ignoring NaN (NaN only where every wheel is NaN), or None when
+        no wheel height is recorded.
+    """
+    wheels = [_channel(history, k) for k in
+              ("wheel_height_left", "wheel_height_right", "wheel_height_tail")]
+    wheels = [w for w in wheels if w is not None]
+    if not wheels:
+        return None
+    n = min(len(w) for w in wheels)
+    out = wheels[0][:n].copy()
+    for w in wheels[1:]:
+        out = np.fmin(out, w[:n])
+    return out
+
+
+def _value_at(x, y, x0):
+    """Return y at abscissa x0, interpolated along the first crossing of x0.
+
+    Parameters
+    ----------
+    x, y : numpy.ndarray
+        Equal-length samples (NaN allowed, x need not be monotonic).
+    x0 : float
+        Abscissa.
+
+    Returns
+    -------
+    float
+        Interpolated ordinate, or NaN when x0 is outside the finite samples.
+    """
+    ok = _finite(x, y)
+    xs, ys = x[ok], y[ok]
+    if xs.size == 0:
+        return float("nan")
+    if xs.size == 1:
+        return float(ys[0]) if xs[0] == x0 else float("nan")
+    above = xs >= x0
+    if not above.any() or (xs < x0).all():
+        return float("nan")
+    i = int(np.argmax(above))
+    if i == 0:
+        return float(ys[0]) if xs[0] == x0 else float("nan")
+    x1, x2, y1, y2 = xs[i - 1], xs[i], ys[i - 1], ys[i]
+    if x2 == x1:
+        return float(y2)
+    return float(y1 + (y2 - y1) * (x0 - x1) / (x2 - x1))
+
+
+def plot_trajectories(runs, out_path, *, title=None, toss=None, dpi=110):
+    """Write minimum wheel height and airspeed against distance for several runs as a PNG.
+
+    Parameters
+    ----------
+    runs : list of dict
+        Each ``{"label": str, "history": mapping, "cto_distance": float [m] or None}``;
+        the history holds ``x`` [m], ``tas`` [m/s] and the wheel heights [m] (see
+        :func:`plot_takeoff`). Panel (a) is the minimum wheel height [ft] against distance
+        [ft] with the continued-takeoff point marked by a triangle; panel (b) the true
+        airspeed [kt] against distance [ft].
+    out_path : str or os.PathLike
+        PNG file to write; parent directories are created.
+    title : str, optional
+        Figure title.
+    toss : float, optional
+        Takeoff safety speed V_TOSS [m/s], dashed on panel (b).
+    dpi : float, optional
+        Resolution [dots per inch].
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+    """
+    fig = _new_figure((8.0, 7.0))
+    ax_h, ax_v = fig.subplots(2, 1, sharex=True)
+    plotted_h = plotted_v = 0
+    for k, run in enumerate(runs or []):
+        history = run.get("history") or {}
+        label = str(run.get("label", f"run {k + 1}"))
+        color = f"C{k % 10}"
+        x = _channel(history, "x")
+        if x is None:
+            continue
+        h = _min_wheel_height(history)
+        if h is not None:
+            m = min(len(x), len(h))
+            ax_h.plot(x[:m] / FT, h[:m] / FT, color=color, lw=1.3, label=label)
+            plotted_h += 1
+            cto = run.get("cto_distance")
+            if cto is not None and np.isfinite(cto):
+                h_cto = _value_at(x[:m], h[:m], float(cto))
+                if not np.isfinite(h_cto):
+                    h_cto = HEIGHT_35FT
+                ax_h.plot([cto / FT], [h_cto / FT], marker="^", ms=9, color=color,
+                          mec="k", ls="none")
+        v = _channel(history, "tas", len(x))
+        if v is not None:
+            ax_v.plot(x / FT, v / KT, color=color, lw=1.3, label=label)
+            plotted_v += 1
+    ax_h.axhline(HEIGHT_35FT / FT, color="k", ls="--", lw=0.9)
+    ax_h.annotate("35 ft", xy=(0.99, HEIGHT_35FT / FT), xycoords=("axes fraction", "data"),
+                  ha="right", va="bottom", fontsize=8)
+    if toss is not None and np.isfinite(toss):
+        ax_v.axhline(toss / KT, color="k", ls="--", lw=0.9)
+        ax_v.annotate("TOSS", xy=(0.99, toss / KT), xycoords=("axes fraction", "data"),
+                      ha="right", va="bottom", fontsize=8)
+    for ax, plotted in ((ax_h, plotted_h), (ax_v, plotted_v)):
+        ax.grid(True, alpha=0.3)
+        if plotted == 0:
+            _not_recorded(ax)
+    ax_h.set_title("(a) minimum wheel height [ft]", loc="left", fontsize=10)
+    ax_h.set_ylabel("minimum wheel height [ft]")
+    ax_v.set_title("(b) true airspeed [kt]", loc="left", fontsize=10)
+    ax_v.set_ylabel("true airspeed [kt]")
+    ax_v.set_xlabel("distance [ft]")
+    if plotted_h:
+        ax_h.legend(fontsize=8, loc="best")
+    if title:
+        fig.suptitle(title)
+    return _save(fig, out_path, dpi)
+
+
+# --------------------------------------------------------------------------------------------
+# optimum CDP (Fig. 9)
+# --------------------------------------------------------------------------------------------
+
+
+def _point_value(point, key):
+    """Return ``point[key]`` as float, NaN when missing or not numeric."""
+    value = point.get(key)
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def _split_at(v, y, v0):
+    """Split a polyline into the parts below v0 and at or above v0.
+
+    The segment that crosses v0 is cut at v0 (linear interpolation) so the two parts
+    meet.
+
+    Parameters
+    ----------
+    v, y : numpy.ndarray
+        Abscissa sorted ascending, and ordinate (both finite).
+    v0 : float or None
+        Split abscissa; None puts everything below.
+
+    Returns
+    -------
+    tuple of (numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray)
+        (v_below, y_below, v_above, y_above).
+    """
+    if v0 is None or not np.isfinite(v0):
+        return v, y, v[:0], y[:0]
+    below = v < v0
+    vb, yb, va, ya = v[below], y[below], v[~below], y[~below]
+    if vb.size and va.size and va[0] > v0:
+        y0 = yb[-1] + (ya[0] - yb[-1]) * (v0 - vb[-1]) / (va[0] - vb[-1])
+        vb, yb = np.append(vb, v0), np.append(yb, y0)
+        va, ya = np.insert(va, 0, v0), np.insert(ya, 0, y0)
+    elif vb.size and va.size:  # first point sits exactly on v0
+        vb, yb = np.append(vb, va[0]), np.append(yb, ya[0])
+    return vb, yb, va, ya
+
+
+def plot_optimum(points, out_path, *, toss=None, dpi=110):
+    """Write continued-takeoff distance and optimal CDP height against liftoff speed (Fig. 9).
+
+    Parameters
+    ----------
+    points : list of dict
+        Each ``{"liftoff_speed": m/s, "optimal_cdp_height": m, "cto_distance": m,
+        "status": "ok" | "inconclusive" | "failed"}``. ``ok`` points are joined by a solid
+        line below TOSS and a dashed line at or above TOSS; ``inconclusive`` points are
+        hollow markers and ``failed`` points crosses (at the bottom of the panel when their
+        value is NaN or missing).
+    out_path : str or os.PathLike
+        PNG file to write; parent directories are created.
+    toss : float, optional
+        Takeoff safety speed V_TOSS [m/s], drawn as a dotted vertical line.
+    dpi : float, optional
+        Resolution [dots per inch].
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+    """
+    fig = _new_figure((7.0, 7.0))
+    ax_d, ax_h = fig.subplots(2, 1, sharex=True)
+    pts = [p for p in (points or []) if p is not None]
+    speed = np.array([_point_value(p, "liftoff_speed") for p in pts], dtype=float)
+    status = np.array([str(p.get("status", "ok")) for p in pts], dtype=object)
+    panels = (
+        (ax_d, "cto_distance", FT, "(a) continued-takeoff distance [ft]",
+         "continued-takeoff distance [ft]"),
+        (ax_h, "optimal_cdp_height", FT, "(b) optimal CDP height [ft]",
+         "optimal CDP height [ft]"),
+    )
+    for ax, key, unit, panel_title, ylabel in panels:
+        y = np.array([_point_value(p, key) for p in pts], dtype=float)
+        drawn = 0
+        ok = (status == "ok") & _finite(speed, y) if len(pts) else np.zeros(0, dtype=bool)
+        if ok.any():
+            order = np.argsort(speed[ok])
+            v_ok, y_ok = speed[ok][order] / KT, y[ok][order] / unit
+            toss_kt = toss / KT if toss is not None and np.isfinite(toss) else None
+            vb, yb, va, ya = _split_at(v_ok, y_ok, toss_kt)
+            if vb.size:
+                ax.plot(vb, yb, color="C0", ls="-", lw=1.5)
+            if va.size:
+                ax.plot(va, ya, color="C0", ls="--", lw=1.5)
+            ax.plot(v_ok, y_ok, color="C0", marker="o", ls="none", label="ok")
+            drawn += int(ok.sum())
+        for state, style in (
+            ("inconclusive", dict(marker="o", mfc="none", mec="C1", ls="none")),
+            ("failed", dict(marker="x", color="C3", ls="none")),
+        ):
+            sel = (status == state) & np.isfinite(speed) if len(pts) else np.zeros(0, bool)
+            if not sel.any():
+                continue
+            known = sel & np.isfinite(y)
+            unknown = sel & ~np.isfinite(y)
+            if known.any():
+                ax.plot(speed[known] / KT, y[known] / unit, label=state, **style)
+            if unknown.any():
+                ax.plot(speed[unknown] / KT, np.full(int(unknown.sum()), 0.03),
+                        transform=ax.get_xaxis_transform(),
+                        label=None if known.any() else state, **style)
+            drawn += int(sel.sum())
+        if toss is not None and np.isfinite(toss):
+            ax.axvline(toss / KT, color="k", ls=":", lw=0.9)
+            ax.annotate("TOSS", xy=(toss / KT, 0.97), xycoords=("data", "axes fraction"),
+                        xytext=(2, 0), textcoords="offset points", ha="left", va="top",
+                        fontsize=8)
+        if drawn == 0:
+            _not_recorded(ax)
+        ax.grid(True, alpha=0.3)
+        ax.set_title(panel_title, loc="left", fontsize=10)
+        ax.set_ylabel(ylabel)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8, loc="best")
+    ax_h.set_xlabel("liftoff speed [kt]")
+    return _save(fig, out_path, dpi)

@@ -1,0 +1,313 @@
+"""Steady trim of the full six-degree-of-freedom force model, and the derived speeds.
+
+:func:`trim` finds the four controls and the pitch and roll attitudes for which the rotor,
+airframe and gravity forces and moments on the aircraft are zero, in steady straight flight
+with no sideslip (heading along the flight path), zero body rates, at a given true airspeed,
+climb rate and height (wheel height above the runway, or out of ground effect). The residual
+is the force over the weight and the moment over (weight x 1 m); it is solved by
+``scipy.optimize.least_squares`` (trust-region, bounded controls) from a hover-like start or a
+caller's guess, and a trim counts as found when the largest residual is below 1e-7 (forces
+below 1e-7 W). The gear is off the runway in every trim (wheel height > 0): a trim on the
+ground is not defined.
+
+Derived speeds for a weight, pressure altitude and temperature, all out of ground effect:
+
+- ``power_curve``: torque required in level flight from hover to 120 kt.
+- ``V_MIN``: lowest true airspeed at which one-engine level flight is possible, i.e. where the
+  level-flight torque required falls to the one-engine contingency torque (found by bisection
+  on the back side of the power curve).
+- ``TOSS``: lowest speed at which the one-engine contingency torque gives a 100 ft/min climb.
+- ``V_Y``: speed of the best climb rate at the one-engine contingency torque (the climb rate at
+  that torque is solved at each speed; the maximum is found by golden-section search).
+
+Torque is the total on the paper's 2828-shp scale (``mjroll.engine``), from the rotor shaft
+powers plus transmission losses and accessories, at 100 % rotor speed.
+
+Layers: uses :mod:`mjroll.forces`, :mod:`mjroll.engine`, :mod:`mjroll.atmosphere` and
+:class:`mjroll.vehicle.Vehicle` for the MJCF geometry (layers 2-5).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from mjroll import units
+from mjroll.atmosphere import atmosphere
+from mjroll.engine import Engine, power_to_torque_pct
+from mjroll.forces import (
+    CT_COLLECTIVE, CT_LATERAL, CT_LONGITUDINAL, CT_PEDAL, OUT_AIRSPEED, OUT_FORCE, OUT_MAIN_POWER,
+    OUT_MOMENT, OUT_TAIL_POWER, ST_OMEGA_MAIN, ST_OMEGA_TAIL, ST_P, ST_Q, ST_R, ST_R20, ST_R21,
+    ST_R22, ST_RHO, ST_U, ST_V, ST_W, ST_Z, AircraftData, ForceModel, load_aircraft_data,
+)
+from mjroll.frames import quat_from_euler, quat_to_matrix
+
+OGE_HEIGHT = 1.0e4
+"""[m] wheel height used for 'out of ground effect' (K_G = 1 to 1e-7)."""
+
+TRIM_TOLERANCE = 1e-7
+"""Largest scaled residual (force / weight, moment / (weight x 1 m)) of an accepted trim."""
+
+# bounds on the unknowns: collective, B1, A1, pedal, pitch, roll [rad]
+_LOWER = np.radians([-5.0, -20.0, -20.0, -25.0, -45.0, -45.0])
+_UPPER = np.radians([30.0, 20.0, 20.0, 35.0, 45.0, 45.0])
+_START = np.radians([12.0, 2.0, 0.0, 10.0, 0.0, -2.0])
+
+
+@dataclass
+class TrimResult:
+    """One trim point, SI.
+
+    Attributes
+    ----------
+    trimmed : bool
+        True when the residual is below :data:`TRIM_TOLERANCE`.
+    collective, longitudinal_cyclic, lateral_cyclic, pedal : float
+        Controls [rad] (see :mod:`mjroll.forces`).
+    pitch, roll : float
+        Attitude [rad] (aerospace sense, nose up and right wing down > 0).
+    airspeed, climb_rate, wheel_height : float
+        The trim condition [m/s, m/s, m].
+    main_rotor_power, tail_rotor_power, power_required : float
+        Shaft powers and the total with losses and accessories [W].
+    torque_pct : float
+        Total torque required on the 2828-shp scale [%].
+    residual : float
+        Largest scaled residual [-].
+    diagnostics : dict
+        Copy of the force-model outputs at the trim (thrust, inflow, flapping, ...).
+    """
+
+    trimmed: bool
+    collective: float
+    longitudinal_cyclic: float
+    lateral_cyclic: float
+    pedal: float
+    pitch: float
+    roll: float
+    airspeed: float
+    climb_rate: float
+    wheel_height: float
+    main_rotor_power: float
+    tail_rotor_power: float
+    power_required: float
+    torque_pct: float
+    residual: float
+    diagnostics: dict
+
+    @property
+    def unknowns(self) -> np.ndarray:
+        return np.array([self.collective, self.longitudinal_cyclic, self.lateral_cyclic,
+                         self.pedal, self.pitch, self.roll])
+
+
+class Trimmer:
+    """Trim and derived-speed calculator for one aircraft, weight and atmosphere.
+
+    Parameters
+    ----------
+    gross_mass : float
+        [kg].
+    pressure_altitude : float
+        [m].
+    temperature : float, optional
+        Outside air temperature [K]; default ISA.
+    data : AircraftData, optional
+        Force-model data; default the bundled ``apache.yaml``.
+    vehicle : Vehicle, optional
+        For the MJCF geometry; built if not given.
+    """
+
+    def __init__(self, gross_mass: float, pressure_altitude: float = 0.0, temperature=None,
+                 data: AircraftData | None = None, vehicle=None):
+        if vehicle is None:
+            from mjroll.vehicle import Vehicle
+            vehicle = Vehicle()
+        self.data = data if data is not None else load_aircraft_data()
+        self.model = ForceModel(self.data, vehicle.force_geometry())
+        gear = vehicle.extended_gear()
+        self.wheels_body = gear["wheels"]
+        self.cg_offset = gear["cg_offset"]  # whole-aircraft CG from the fuselage origin [m]
+        self.tire_radii = vehicle.tire_radii
+        self.gross_mass = float(gross_mass)
+        self.weight = self.gross_mass * units.G0
+        self.atmosphere = atmosphere(pressure_altitude, temperature=temperature)
+        self.engine = Engine(self.data.engine, self.atmosphere.pressure, self.atmosphere.temperature)
+        st = self.model.state
+        st[ST_RHO] = self.atmosphere.density
+        st[ST_OMEGA_MAIN] = self.data.main_rotor.omega_nominal
+        st[ST_OMEGA_TAIL] = self.data.tail_rotor.omega_nominal
+
+    # ------------------------------------------------------------------ residual
+    def _set_state(self, x, airspeed, climb_rate, wheel_height):
+        m = self.model
+        st, c = m.state, m.controls
+        c[CT_COLLECTIVE], c[CT_LONGITUDINAL], c[CT_LATERAL], c[CT_PEDAL] = x[0], x[1], x[2], x[3]
+        rot = quat_to_matrix(quat_from_euler(x[5], x[4], 0.0))
+        horizontal = math.sqrt(max(airspeed * airspeed - climb_rate * climb_rate, 0.0))
+        v_world = np.array([horizontal, 0.0, climb_rate])
+        v_body = rot.T @ v_world
+        st[ST_U], st[ST_V], st[ST_W] = v_body
+        st[ST_P] = st[ST_Q] = st[ST_R] = 0.0
+        st[ST_R20], st[ST_R21], st[ST_R22] = rot[2]
+        # CG height such that the lowest undeformed tyre is wheel_height above the runway
+        low = min(float(rot[2] @ self.wheels_body[k]) - self.tire_radii[k] for k in range(3))
+        st[ST_Z] = wheel_height - low
+        return rot
+
+    def residual(self, x, airspeed, climb_rate, wheel_height):
+        """Scaled force and moment residual (6,) at unknowns ``x``."""
+        rot = self._set_state(x, airspeed, climb_rate, wheel_height)
+        out = self.model.evaluate()
+        g_body = rot.T @ np.array([0.0, 0.0, -self.weight])
+        r = np.empty(6)
+        r[0:3] = (out[OUT_FORCE:OUT_FORCE + 3] + g_body) / self.weight
+        r[3:6] = (out[OUT_MOMENT:OUT_MOMENT + 3] + np.cross(self.cg_offset, g_body)) / self.weight
+        return r
+
+    # ------------------------------------------------------------------ trim
+    def trim(self, airspeed: float, climb_rate: float = 0.0, wheel_height: float = OGE_HEIGHT,
+             guess=None) -> TrimResult:
+        """Trim at true airspeed [m/s], climb rate [m/s] and wheel height [m]."""
+        if not (wheel_height > 0.0):
+            raise ValueError(f"wheel height {wheel_height} m: a trim needs the gear off the runway (> 0)")
+        if abs(climb_rate) > airspeed and airspeed > 0.0:
+            raise ValueError(f"climb rate {climb_rate} m/s exceeds the airspeed {airspeed} m/s")
+        if airspeed == 0.0 and climb_rate != 0.0:
+            airspeed = abs(climb_rate)
+        self.model.reset_inflow()
+        starts = [np.asarray(guess, float)] if guess is not None else []
+        starts.append(_START)
+        best = None
+        for x0 in starts:
+            x0 = np.clip(x0, _LOWER + 1e-9, _UPPER - 1e-9)
+            sol = least_squares(self.residual, x0, args=(airspeed, climb_rate, wheel_height),
+                                bounds=(_LOWER, _UPPER), xtol=1e-14, ftol=1e-14, gtol=1e-14,
+                                max_nfev=400, method="trf", x_scale=0.1)
+            res = float(np.max(np.abs(sol.fun)))
+            if best is None or res < best[1]:
+                best = (sol.x, res)
+            if res < TRIM_TOLERANCE:
+                break
+        x, res = best
+        self.residual(x, airspeed, climb_rate, wheel_height)
+        out = self.model.out
+        p_main, p_tail = float(out[OUT_MAIN_POWER]), float(out[OUT_TAIL_POWER])
+        self.engine.reset()
+        self.engine.step(0.0, p_main, p_tail)
+        p_req = self.engine.power_required
+        from mjroll import forces as _f
+        diag = {name.lower()[4:]: float(out[getattr(_f, name)]) for name in dir(_f)
+                if name.startswith("OUT_") and name not in ("OUT_SIZE_TOTAL",)
+                and isinstance(getattr(_f, name), int) and getattr(_f, name) < len(out)}
+        return TrimResult(
+            trimmed=res < TRIM_TOLERANCE, collective=float(x[0]), longitudinal_cyclic=float(x[1]),
+            lateral_cyclic=float(x[2]), pedal=float(x[3]), pitch=float(x[4]), roll=float(x[5]),
+            airspeed=float(airspeed), climb_rate=float(climb_rate),
+            wheel_height=float(wheel_height), main_rotor_power=p_main, tail_rotor_power=p_tail,
+            power_required=p_req,
+            torque_pct=power_to_torque_pct(p_req, power_100pct=self.data.engine.power_100pct),
+            residual=res, diagnostics=diag)
+
+    # ------------------------------------------------------------------ derived speeds
+    def oei_torque_pct(self) -> float:
+        """One-engine contingency torque available at this atmosphere [%]."""
+        return self.engine.rating_torque_pct("oei_contingency")
+
+    def power_curve(self, speeds, climb_rate: float = 0.0, wheel_height: float = OGE_HEIGHT):
+        """Trims along a list of speeds [m/s] (each started from the previous one)."""
+        results = []
+        guess = None
+        for v in speeds:
+            r = self.trim(float(v), climb_rate, wheel_height, guess=guess)
+            results.append(r)
+            if r.trimmed:
+                guess = r.unknowns
+        return results
+
+    def _torque(self, speed, climb_rate=0.0, guess=None):
+        r = self.trim(speed, climb_rate, guess=guess)
+        if not r.trimmed:
+            raise TrimFailure(f"no trim at {speed / units.KT:.1f} kt, climb "
+                              f"{climb_rate / units.FPM:.0f} ft/min (residual {r.residual:.1e})")
+        return r.torque_pct
+
+    def _lowest_speed_at_torque(self, torque_pct, climb_rate, v_hi, v_lo=0.5 * units.KT):
+        """Bisection for the speed (on the back side) where the torque required = torque_pct."""
+        v_lo = max(v_lo, 2.0 * abs(climb_rate))
+        f_lo = self._torque(v_lo, climb_rate) - torque_pct
+        f_hi = self._torque(v_hi, climb_rate) - torque_pct
+        if f_lo <= 0.0:
+            return v_lo
+        if f_hi > 0.0:
+            return math.nan
+        for _ in range(40):
+            mid = 0.5 * (v_lo + v_hi)
+            f = self._torque(mid, climb_rate) - torque_pct
+            if f > 0.0:
+                v_lo = mid
+            else:
+                v_hi = mid
+            if v_hi - v_lo < 1e-4:
+                break
+        return 0.5 * (v_lo + v_hi)
+
+    def minimum_power_speed(self, lo=30.0 * units.KT, hi=110.0 * units.KT) -> float:
+        """Speed of least level-flight torque [m/s] (golden section)."""
+        return _golden(lambda v: self._torque(v), lo, hi)
+
+    def climb_rate_at_torque(self, speed, torque_pct, guess=0.0) -> float:
+        """Steady climb rate [m/s] at a true airspeed [m/s] on a given torque [%] (secant)."""
+        c0, c1 = guess, guess + 1.0
+        f0 = self._torque(speed, c0) - torque_pct
+        f1 = self._torque(speed, c1) - torque_pct
+        for _ in range(30):
+            if f1 == f0:
+                break
+            c2 = c1 - f1 * (c1 - c0) / (f1 - f0)
+            c2 = max(min(c2, 0.9 * speed if speed > 0 else 20.0), -0.9 * speed if speed > 0 else -20.0)
+            c0, f0 = c1, f1
+            c1 = c2
+            f1 = self._torque(speed, c1) - torque_pct
+            if abs(f1) < 1e-6:
+                break
+        return c1
+
+    def derived_speeds(self, power_curve_speeds=None) -> dict:
+        """V_MIN, TOSS, V_Y [m/s] at the one-engine contingency torque, and the power curve."""
+        oei = self.oei_torque_pct()
+        v_bucket = self.minimum_power_speed()
+        v_min = self._lowest_speed_at_torque(oei, 0.0, v_bucket)
+        toss = self._lowest_speed_at_torque(oei, 100.0 * units.FPM, v_bucket)
+        v_y = _golden(lambda v: -self.climb_rate_at_torque(v, oei), 30.0 * units.KT,
+                      110.0 * units.KT, tol=0.05)
+        if power_curve_speeds is None:
+            power_curve_speeds = np.arange(0.0, 121.0, 5.0) * units.KT
+        curve = self.power_curve(power_curve_speeds)
+        return {"v_min": v_min, "toss": toss, "v_y": v_y, "minimum_power_speed": v_bucket,
+                "oei_torque_pct": oei, "power_curve": curve}
+
+
+class TrimFailure(RuntimeError):
+    """A trim needed by a derived speed did not converge."""
+
+
+def _golden(f, a, b, tol=0.02):
+    """Minimise a unimodal f on [a, b] to within tol [same unit as a, b]."""
+    g = (math.sqrt(5.0) - 1.0) / 2.0
+    c = b - g * (b - a)
+    d = a + g * (b - a)
+    fc, fd = f(c), f(d)
+    while b - a > tol:
+        if fc < fd:
+            b, d, fd = d, c, fc
+            c = b - g * (b - a)
+            fc = f(c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + g * (b - a)
+            fd = f(d)
+    return 0.5 * (a + b)
