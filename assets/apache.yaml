@@ -168,4 +168,9 @@ engine:
   accessory_power_shp: {value: 35.0, grade: E, source: "[DOSSIER] s8", why: "dossier hover-power arithmetic uses +35 hp accessories; no AH-64 figure seen"}
   transmission_efficiency: {value: 0.97, grade: E, source: "estimate", why: "main, intermediate and TR gearboxes"}
   lapse_temperature_exponent: {value: 0.5, grade: E, source: "estimate", why: "P_avail = P_SL delta theta^-m; m = 0.5 is the corrected-flow form; TM 1-1520-238-10 ch.7 charts not digitised"}
-  over_torque_tolerance_pct: {value: 0.1, grade: E, source: "numerical", why: "shortfall below which no over-torque is flagged"}
+  over_torque_tolerance_pct: {value: 2.0, grade: E, source: "estimate", why: "torque overshoot above the available torque tolerated before an over-torque is counted (transient torque limits exist on twin-engine transmissions; AH-64A values not found)"}
+
+drive:
+  rotor_inertia_kg_m2: {value: 4745.0, grade: E, source: "[DOSSIER] s2 and s11 gap 9 (4 I_b + hub ~ 3,500 slug ft^2; RTD_AH64.xml gives 3556 kg m^2, C)", why: "polar inertia of the main rotor and drive referred to the main-rotor shaft; the dossier's recommendation"}
+  governor_time_constant_s: {value: 1.0, grade: E, source: "[DOSSIER] s7 (Np governor, ISO-PI)", why: "the governor restores 100 % Nr with this time constant when the engines have power in hand; T700 values not found"}
+  min_rotor_speed_pct: {value: 90.0, grade: E, source: "estimate", why: "a run whose rotor speed droops below this ends with the outcome low_rotor_speed (the AH-64A transient Nr limit is not in the public data seen)"}

@@ -1,5 +1,12 @@
 """The flying aircraft: MuJoCo vehicle + force model + engines + wind, stepped together.
 
+Rotor speed: the rotors turn at ``rotor_speed`` (fraction of 100 % Nr) with
+``I_R Omega dOmega/dt = P_delivered - P_rotors``; the governor asks the engines for the rotors'
+power plus ``I_R Omega0^2 nr (1 - nr) / tau_gov`` (restoring 100 % Nr), and the engines deliver
+what they can (:mod:`mjroll.engine`). When the power needed exceeds what is available (after an
+engine failure, before the pilot has lowered the collective) the rotor droops and its thrust
+falls with Omega^2: the transient energy comes from the rotor's kinetic energy.
+
 :class:`Flight` is what the simulation loop drives once the rotors turn. Each step,
 :meth:`Flight.apply_forces` reads the free joint straight from ``qpos``/``qvel`` (never the
 stale ``xmat``), evaluates the fused force kernel (:func:`mjroll.forces.flight_wrench`) for the
@@ -67,6 +74,14 @@ class Flight:
         st[ST_OMEGA_TAIL] = self.data.tail_rotor.omega_nominal
         self.controls = Controls()
         self.dt = vehicle.timestep
+        # rotor speed (fraction of 100 % Nr) and the drive
+        drive = self.data.drive
+        self.omega_main = self.data.main_rotor.omega_nominal
+        self.omega_tail = self.data.tail_rotor.omega_nominal
+        self.rotor_speed = 1.0
+        self.min_rotor_speed = 0.0
+        self._kinetic_scale = drive.rotor_inertia * self.omega_main ** 2  # I Omega0^2 [J]
+        self._governor_rate = 1.0 / drive.governor_time_constant
         d = vehicle.data
         m = self.model
         self._qpos, self._qvel = d.qpos, d.qvel
@@ -92,9 +107,26 @@ class Flight:
         ctl[CT_LONGITUDINAL] = c.longitudinal
         ctl[CT_LATERAL] = c.lateral
         ctl[CT_PEDAL] = c.pedal
+        nr = self.rotor_speed
+        st = self.model.state
+        st[ST_OMEGA_MAIN] = self.omega_main * nr
+        st[ST_OMEGA_TAIL] = self.omega_tail * nr
         flight_wrench(*self._args)
         out = self.out
-        self.engine.step(self.dt, out[6], out[7])
+        p_rotors = out[6] + out[7]
+        # governor: ask for the rotors' power plus what restores 100 % Nr within its time
+        # constant; the engines deliver what they can (mjroll.engine)
+        p_governor = self._kinetic_scale * nr * (1.0 - nr) * self._governor_rate
+        demand = p_rotors + p_governor
+        e = self.engine
+        e.step(self.dt, demand if demand > 0.0 else 0.0, 0.0)
+        # I Omega dOmega/dt = delivered - absorbed  (in Nr fractions: I Omega0^2 nr dnr/dt)
+        nr += (e.rotor_power_delivered - p_rotors) / (self._kinetic_scale * nr) * self.dt
+        if nr < 0.05:
+            nr = 0.05
+        self.rotor_speed = nr
+        if nr < self.min_rotor_speed or self.min_rotor_speed == 0.0:
+            self.min_rotor_speed = nr
 
     def prime(self) -> None:
         """Evaluate the forces once without applying them or advancing the engines' clocks,
@@ -105,8 +137,11 @@ class Flight:
         ctl, c = self._ctl, self.controls
         ctl[CT_COLLECTIVE], ctl[CT_LONGITUDINAL] = c.collective, c.longitudinal
         ctl[CT_LATERAL], ctl[CT_PEDAL] = c.lateral, c.pedal
+        st = self.model.state
+        st[ST_OMEGA_MAIN] = self.omega_main * self.rotor_speed
+        st[ST_OMEGA_TAIL] = self.omega_tail * self.rotor_speed
         flight_wrench(*args)
-        self.engine.step(0.0, self.out[6], self.out[7])
+        self.engine.step(0.0, self.out[6] + self.out[7], 0.0)
 
     # ------------------------------------------------------------------ pilot's view
     def observe(self, obs: Observation, t: float, x0: float, y0: float) -> None:
@@ -154,8 +189,11 @@ class Flight:
         sd = self.vehicle.data.sensordata
         obs.on_ground = (sd[self._touch[0]] + sd[self._touch[1]] + sd[self._touch[2]]) > 0.0
         e = self.engine
-        obs.torque = e.power_delivered / e._p100
-        obs.torque_available = e.power_available / e._p100
+        nr = self.rotor_speed
+        # the torque gauge: engine power over the power that 100 % torque gives at this Nr
+        obs.torque = e.power_delivered / (e._p100 * nr)
+        obs.torque_available = e.power_available / (e._p100 * nr)
+        obs.rotor_speed = nr
 
     # ------------------------------------------------------------------ airborne start
     def start_in_trim(self, airspeed: float, wheel_height: float, x: float = 0.0):

@@ -438,6 +438,28 @@ def _strip_suffix(key):
 
 
 @dataclass(frozen=True)
+class DriveParams:
+    """Rotor speed dynamics: ``I_R Omega dOmega/dt = P_delivered_to_rotors - P_rotors``.
+
+    Attributes
+    ----------
+    rotor_inertia : polar inertia of the rotors and drive referred to the main shaft [kg m^2].
+    governor_time_constant : time constant of the Nr recovery when power is in hand [s].
+    min_rotor_speed_pct : rotor speed [% Nr] below which a run ends (low_rotor_speed).
+    """
+
+    rotor_inertia: float = 4745.0
+    governor_time_constant: float = 1.0
+    min_rotor_speed_pct: float = 90.0
+
+    def __post_init__(self):
+        if not (self.rotor_inertia > 0 and self.governor_time_constant > 0
+                and 50.0 <= self.min_rotor_speed_pct < 100.0):
+            raise ValueError("need rotor_inertia > 0, governor_time_constant > 0 and "
+                             "50 <= min_rotor_speed_pct < 100")
+
+
+@dataclass(frozen=True)
 class AircraftData:
     """Every force-model parameter of one aircraft, SI, with where it came from.
 
@@ -456,6 +478,7 @@ class AircraftData:
     wake: WakeParams
     tail_fin: dict
     engine: EngineParams
+    drive: DriveParams = DriveParams()
     source: str = ""
     provenance: dict = field(default_factory=dict, repr=False)
 
@@ -574,8 +597,9 @@ def load_aircraft_data(path=None) -> AircraftData:
     for key, entry in _section(raw, "ground_effect_surfaces", path).items():
         _entry_value(path, "ground_effect_surfaces", key, entry, prov)
     engine = _fields_from(path, raw, "engine", EngineParams, prov)
+    drive = _fields_from(path, raw, "drive", DriveParams, prov)
     return AircraftData(main, tail, fus, dl, wing, stab, fin, sched, wake, tail_fin, engine,
-                        source=str(path), provenance=prov)
+                        drive=drive, source=str(path), provenance=prov)
 
 
 # =========================================================================== model object

@@ -15,6 +15,7 @@ columns likewise).
 from __future__ import annotations
 
 import csv
+import importlib
 import json
 import math
 import time as _time
@@ -30,6 +31,9 @@ from mjroll.forces import (
     OUT_MAIN_VI, OUT_TAIL_POWER,
 )
 from mjroll.frames import aero_rates, euler_from_quat
+from mjroll.metrics import takeoff_metrics
+from mjroll.phases import TakeoffPhases, TakeoffPlan
+from mjroll.types import Command, Observation
 from mjroll.vehicle import WHEELS, SimulationError, Vehicle
 
 # --------------------------------------------------------------------------- channels
@@ -71,10 +75,11 @@ HISTORY_CHANNELS = (
     ("download", "download_lbf", units.LBF, "{:.1f}"),
     ("flapping_a1", "flapping_a1_deg", units.DEG, "{:.4f}"),
     ("flapping_b1", "flapping_b1_deg", units.DEG, "{:.4f}"),
+    ("rotor_speed", "rotor_speed_pct", 0.01, "{:.3f}"),
 )
 HISTORY_NAMES = tuple(c[0] for c in HISTORY_CHANNELS)
 _CH = {name: i for i, name in enumerate(HISTORY_NAMES)}
-assert _CH["tow_force"] == 21 and _CH["flapping_b1"] == 36  # Recorder.record writes by index
+assert _CH["tow_force"] == 21 and _CH["rotor_speed"] == 37  # Recorder.record writes by index
 
 # Summary fields: (SI name, output key, factor dividing the SI value). Fields absent from a
 # run's summary are omitted; string/bool fields are written as they are.
@@ -103,6 +108,34 @@ SUMMARY_FIELDS = (
     ("tow_drag_error", "tow_drag_error_pct", 0.01),
     ("max_lateral_drift", "max_lateral_drift_ft", units.FT),
     ("max_heading_deviation", "max_heading_deviation_deg", units.DEG),
+    # takeoffs (mjroll.metrics)
+    ("liftoff_speed", "liftoff_speed_kt", units.KT),
+    ("toss", "toss_kt", units.KT),
+    ("cdp_height", "cdp_height_ft", units.FT),
+    ("liftoff_distance", "liftoff_distance_ft", units.FT),
+    ("cdp_distance", "cdp_distance_ft", units.FT),
+    ("cto_distance", "cto_distance_ft", units.FT),
+    ("takeoff_distance", "takeoff_distance_ft", units.FT),
+    ("time", "time_s", 1.0),
+    ("liftoff_time", "liftoff_time_s", 1.0),
+    ("cdp_time", "cdp_time_s", 1.0),
+    ("cdp_speed", "cdp_speed_kt", units.KT),
+    ("min_wheel_height", "min_wheel_height_ft", units.FT),
+    ("min_wheel_height_wheel", "min_wheel_height_wheel", None),
+    ("min_wheel_height_distance", "min_wheel_height_distance_ft", units.FT),
+    ("max_climb_rate", "max_climb_rate_fpm", units.FPM),
+    ("min_climb_rate", "min_climb_rate_fpm", units.FPM),
+    ("final_climb_rate", "final_climb_rate_fpm", units.FPM),
+    ("final_speed", "final_speed_kt", units.KT),
+    ("check_no_ground_contact", "check_no_ground_contact", None),
+    ("check_floor_ok", "check_floor_15ft", None),
+    ("check_toss_reached", "check_toss_reached", None),
+    ("check_cto_reached", "check_end_reached", None),
+    ("check_contingency_ok", "check_contingency_2p5min", None),
+    ("contingency_time_used", "contingency_time_used_s", 1.0),
+    ("over_torque_time", "over_torque_time_s", 1.0),
+    ("max_torque_shortfall", "max_torque_shortfall_pct", 0.01),
+    ("min_rotor_speed", "min_rotor_speed_pct", 0.01),
     ("trim_torque", "trim_torque_pct", 0.01),
     ("trim_pitch", "trim_pitch_deg", units.DEG),
     ("trim_roll", "trim_roll_deg", units.DEG),
@@ -183,8 +216,9 @@ class Recorder:
             row[24] = c.longitudinal
             row[25] = c.lateral
             row[26] = c.pedal
-            row[27] = e.power_delivered / e._p100
-            row[28] = e.power_available / e._p100
+            nr = flight.rotor_speed
+            row[27] = e.power_delivered / (e._p100 * nr)
+            row[28] = e.power_available / (e._p100 * nr)
             row[29] = out[OUT_MAIN_THRUST]
             row[30] = out[OUT_MAIN_POWER]
             row[31] = out[OUT_TAIL_POWER]
@@ -193,6 +227,7 @@ class Recorder:
             row[34] = out[OUT_DOWNLOAD]
             row[35] = out[OUT_MAIN_A1]
             row[36] = out[OUT_MAIN_B1]
+            row[37] = nr
         self.phase[self.n] = phase
         self.n += 1
 
@@ -329,7 +364,156 @@ class FixedControls(Procedure):
         return out
 
 
-PROCEDURES = {"parked": Parked, "tow": Tow, "fixed_controls": FixedControls}
+def load_controller(spec: str, source: str = "scenario"):
+    """Import a pilot class from ``'module.path:ClassName'``; a clear error if it cannot."""
+    module_name, _, class_name = spec.partition(":")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as exc:
+        raise NotAvailableError(f"{source}: pilot.controller = {spec!r}: cannot import "
+                                f"{module_name!r} ({exc})") from None
+    cls = getattr(module, class_name, None)
+    if cls is None:
+        raise NotAvailableError(f"{source}: pilot.controller = {spec!r}: {module_name!r} has "
+                                f"no {class_name!r}")
+    return cls
+
+
+OVER_TORQUE_TIME = 5.0
+"""[s] total time the procedure may command a torque above the available torque (by more than
+the data file's tolerance) before a takeoff ends with the outcome ``over_torque``; the physical
+consequence, rotor droop, ends a run as ``low_rotor_speed``."""
+
+ATTITUDE_LIMITS = (35.0 * units.DEG, 45.0 * units.DEG)
+"""[rad] |pitch| and |roll| beyond which a takeoff ends with the outcome ``attitude_limit``."""
+
+
+class Takeoff(Procedure):
+    """A roll-on takeoff flown by a pilot plug-in through the phase logic of
+    :mod:`mjroll.phases`: ``continued_takeoff`` (engine failure at the CDP) or
+    ``all_engines_takeoff``. The outcome comes from :func:`mjroll.metrics.takeoff_metrics`."""
+
+    kind = "takeoff"
+    needs_flight = True
+    INITIAL_COLLECTIVE = 2.0 * units.DEG   # flat pitch at brake release
+    INITIAL_PEDAL = 4.0 * units.DEG
+
+    def __init__(self, scenario, vehicle, flight=None):
+        super().__init__(scenario, vehicle, flight)
+        proc = scenario.procedure
+        self.kind = proc.kind
+        toss, v_y = proc.toss, None
+        if toss is None or proc.liftoff_speed >= toss:
+            speeds = self._derived_speeds()
+            toss = toss if toss is not None else speeds["toss"]
+            v_y = speeds["v_y"]
+        self.plan = TakeoffPlan(
+            kind=proc.kind, ground_roll_torque=proc.ground_roll_torque,
+            takeoff_torque=proc.takeoff_torque, oei_torque=proc.oei_torque,
+            liftoff_speed=proc.liftoff_speed, toss=toss,
+            v_y=v_y if v_y is not None else toss, cdp_height=proc.cdp_height,
+            end_height=proc.end_height)
+        self.observation = Observation()
+        self.command = Command()
+        self.phases = TakeoffPhases(self.plan, self.command)
+        pilot_cfg = scenario.pilot
+        if pilot_cfg.controller == "none":
+            raise NotAvailableError(
+                f"{scenario.source}: pilot.controller = 'none': procedure.kind = "
+                f"{proc.kind!r} needs a pilot; allowed: a 'module.path:ClassName' such as "
+                f"controllers.paper_pilot:PaperPilot")
+        cls = load_controller(pilot_cfg.controller, scenario.source)
+        self.pilot = cls(dt=vehicle.timestep, gain_scale=pilot_cfg.gain_scale,
+                         gains_file=pilot_cfg.gains_file)
+        self.abort = None
+        self.x0 = self.y0 = 0.0
+        self.min_rotor_speed = flight.data.drive.min_rotor_speed_pct * 0.01
+        self.over_command_time = 0.0
+        self.over_torque_tolerance = flight.data.engine.over_torque_tolerance_pct * 0.01
+
+    def _derived_speeds(self):
+        from mjroll.trim import Trimmer
+        env = self.scenario.environment
+        trimmer = Trimmer(self.vehicle.gross_mass, env.pressure_altitude, env.temperature,
+                          data=self.flight.data, vehicle=self.vehicle)
+        return trimmer.derived_speeds(power_curve_speeds=[])
+
+    @property
+    def phase(self):
+        return self.phases.phase
+
+    def start(self):
+        c = self.flight.controls
+        c.collective, c.longitudinal, c.lateral, c.pedal = (
+            self.INITIAL_COLLECTIVE, 0.0, 0.0, self.INITIAL_PEDAL)
+        d = self.vehicle.data
+        self.x0, self.y0 = float(d.qpos[0]), float(d.qpos[1])
+        self.flight.prime()
+        self.flight.observe(self.observation, 0.0, self.x0, self.y0)
+        self.pilot.reset(self.observation, self.command, c)
+
+    def before_step(self, t):
+        self.pilot.step(self.observation, self.command, self.flight.controls)
+
+    def after_step(self, t):
+        obs = self.observation
+        self.flight.observe(obs, t, self.x0, self.y0)
+        if self.phases.update(obs):
+            self.flight.engine.fail_engine(0)
+        if self.command.torque > obs.torque_available + self.over_torque_tolerance:
+            self.over_command_time += obs.dt
+        if obs.rotor_speed < self.min_rotor_speed:
+            self.abort = ("low_rotor_speed", f"rotor speed {100 * obs.rotor_speed:.1f} % at "
+                          f"t = {t:.2f} s, below {100 * self.min_rotor_speed:.0f} %")
+        if abs(obs.pitch) > ATTITUDE_LIMITS[0] or abs(obs.roll) > ATTITUDE_LIMITS[1]:
+            self.abort = ("attitude_limit", f"attitude limit at t = {t:.2f} s (pitch "
+                          f"{obs.pitch / units.DEG:.1f} deg, roll {obs.roll / units.DEG:.1f} deg)")
+
+    def finished(self, t):
+        if self.abort is not None:
+            return self.abort[1]
+        if self.phases.finished(t):
+            return "takeoff complete"
+        return None
+
+    def summary(self, history):
+        out = {"toss": self.plan.toss, "liftoff_speed": self.plan.liftoff_speed,
+               "cdp_height": self.plan.cdp_height}
+        m = takeoff_metrics(history, toss=self.plan.toss, cdp_height=self.plan.cdp_height or 0.0,
+                            kind=self.kind)
+        for key, value in m.items():
+            if key not in ("checks", "kind", "outcome_hint"):
+                out[key] = value
+        for key, value in m["checks"].items():
+            out[f"check_{key}"] = value
+        out["time"] = m.get("cto_time") if self.kind == "continued_takeoff" else m.get("takeoff_time")
+        engine = self.flight.engine
+        out["contingency_time_used"] = engine.contingency_time_used
+        out["over_torque_time"] = self.over_command_time
+        out["max_torque_shortfall"] = engine.max_shortfall_pct * 0.01
+        out["min_rotor_speed"] = self.flight.min_rotor_speed
+        if self.abort is not None:
+            out["outcome_override"] = self.abort
+        elif m["outcome_hint"] is not None:
+            out["outcome_override"] = (m["outcome_hint"], _HINT_TEXT.get(m["outcome_hint"], ""))
+        elif self.over_command_time > OVER_TORQUE_TIME:
+            out["outcome_override"] = ("over_torque", f"the commanded torque exceeded the "
+                                       f"available torque for {self.over_command_time:.1f} s "
+                                       f"(more than {OVER_TORQUE_TIME:g} s)")
+        return out
+
+
+_HINT_TEXT = {
+    "ground_contact_after_liftoff": "a wheel touched the runway again after liftoff",
+    "below_15ft": "the path went below the FAR 29 15-ft floor after the CDP",
+    "toss_not_reached": "TOSS was not reached after the engine failure",
+    "cto_not_reached": "the takeoff end point was not reached within the time limit",
+    "contingency_exceeded": "the continued takeoff took longer than the 2.5-min contingency rating",
+}
+
+
+PROCEDURES = {"parked": Parked, "tow": Tow, "fixed_controls": FixedControls,
+              "continued_takeoff": Takeoff, "all_engines_takeoff": Takeoff}
 
 
 def available_procedures() -> tuple[str, ...]:
@@ -458,6 +642,9 @@ def run(scenario, progress=None) -> RunResult:
     history = recorder.arrays()
     summary.update(_ground_summary(vehicle, history, peak))
     summary.update(procedure.summary(history))
+    override = summary.pop("outcome_override", None)
+    if override is not None and outcome == "success":
+        outcome, reason = override
     wall = _time.perf_counter() - wall0
     sim_time = vehicle.time - t0
     summary.update(

@@ -41,6 +41,7 @@ class Observation:
     on_ground: bool = True          # some tyre carries load
     torque: float = 0.0             # [-] delivered torque, fraction of 100 %
     torque_available: float = 0.0   # [-]
+    rotor_speed: float = 1.0        # [-] fraction of 100 % Nr
 
 
 @dataclass(slots=True)

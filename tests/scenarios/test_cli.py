@@ -91,12 +91,19 @@ def test_validate_every_shipped_scenario():
         assert cli.main(["validate", name]) == 0
 
 
-def test_unavailable_procedure_is_a_clear_error(tmp_path, capsys):
-    path = tmp_path / "fc.yaml"
-    path.write_text(VALID.replace("{kind: parked}", "{kind: all_engines_takeoff, liftoff_speed_kt: 45}"))
+@pytest.mark.parametrize("controller, needle", [
+    ("none", "needs a pilot"),
+    ("controllers.no_such_pilot:Pilot", "cannot import"),
+    ("controllers.paper_pilot:NoSuchClass", "has no 'NoSuchClass'"),
+])
+def test_takeoff_without_a_usable_pilot_is_a_clear_error(tmp_path, capsys, controller, needle):
+    path = tmp_path / "to.yaml"
+    text = VALID.replace("{kind: parked}", "{kind: all_engines_takeoff, liftoff_speed_kt: 45, toss_kt: 61}")
+    path.write_text(text + f"pilot: {{controller: '{controller}'}}\n")
     assert cli.main(["run", str(path), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
-    assert "procedure.kind" in err and "not available" in err
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1 and "pilot.controller" in err and needle in err, err
 
 
 def test_same_scenario_twice_gives_identical_numbers():

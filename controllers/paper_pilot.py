@@ -1,0 +1,254 @@
+"""The paper pilot: four cross-linked PID channels with a McRuer-Krendel biodynamic filter.
+
+Structure after [PAPER] section III (shared/reference/roll_on_takeoff_paper.md):
+
+- **Collective** (vertical channel): PID tracking the commanded torque (P_GR, P_TO, P_OEI)
+  with a hand-rate limit, which keeps the overshoot small.
+- **Longitudinal**: PI on true airspeed -> desired pitch attitude; inner loop on pitch
+  attitude and pitch rate (against over-tipping) -> longitudinal cyclic. The speed reference
+  moves toward the target at a limited acceleration (gentle on the runway, brisk in the
+  one-engine recovery); a disturbance-compensation term feeds back the error between the
+  reference and the measured acceleration (head/tail wind, runway slope); after the failure
+  a rate-of-descent feedback pulls the nose up when the sink rate exceeds a limit, which
+  keeps the recovery dive moderate. On the runway the attitude is kept close to the attitude
+  at brake release.
+- **Lateral**: offset from the centreline and lateral speed -> desired roll; inner loop on
+  roll attitude and rate -> lateral cyclic.
+- **Directional**: zero-heading reference (outer-loop gain on the offset zero, as in the
+  paper, configurable); heading and yaw rate -> pedal; collective-to-pedal anticipation.
+- Each channel's output passes through the biodynamic filter
+  ``H_P(s) = e^(-tau_P s) (T_L s + 1) / ((T_I s + 1)(T_N s + 1))``
+  (:class:`controllers.blocks.BiodynamicFilter`) before reaching the controls.
+- Gains: every PID gain times the global ``gain_scale`` (the paper's Table 1) times the
+  wheel-height factor from the phase logic (``command.gain_factor``, [PAPER] IV).
+
+The gains live in ``controllers/paper_pilot.yaml`` (commented). The pilot imports only
+``mjroll.types`` and ``mjroll.units`` (plus its own blocks), as a plug-in should.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import yaml
+
+from controllers.blocks import PID, BiodynamicFilter, LowPass, clamp
+from mjroll.types import Command, Controls, Observation
+from mjroll.units import DEG, FPM
+
+DEFAULT_GAINS = Path(__file__).with_name("paper_pilot.yaml")
+
+
+class PilotGainsError(ValueError):
+    """A bad gains file: the message names the file, key and value."""
+
+
+def load_gains(path=None) -> dict:
+    """Read a gains file into nested dicts of floats (SI; ``*_deg`` keys converted to rad)."""
+    path = Path(path) if path is not None else DEFAULT_GAINS
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise PilotGainsError(f"{path}: cannot read ({exc.strerror})") from None
+    except yaml.YAMLError as exc:
+        raise PilotGainsError(f"{path}: not valid YAML ({exc})") from None
+    reference = yaml.safe_load(DEFAULT_GAINS.read_text())
+    if not isinstance(raw, dict):
+        raise PilotGainsError(f"{path}: expected a mapping of channels")
+    out = {}
+    for section, keys in reference.items():
+        given = raw.get(section, {})
+        if not isinstance(given, dict):
+            raise PilotGainsError(f"{path}: {section}: expected a mapping, got {given!r}")
+        unknown = set(given) - set(keys)
+        if unknown:
+            raise PilotGainsError(f"{path}: {section}.{sorted(unknown)[0]} is not a known gain; "
+                                  f"allowed: {', '.join(sorted(keys))}")
+        sec = {}
+        for key, default in keys.items():
+            value = given.get(key, default)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise PilotGainsError(f"{path}: {section}.{key}: value {value!r}; allowed: a finite number")
+            if key.endswith("_deg_s"):
+                sec[key[:-6]] = value * DEG
+            elif key.endswith("_deg"):
+                sec[key[:-4]] = value * DEG
+            elif key.endswith("_fpm"):
+                sec[key[:-4]] = value * FPM
+            elif key.endswith("_s"):
+                sec[key[:-2]] = value
+            else:
+                sec[key] = value
+        out[section] = sec
+    unknown = set(raw) - set(reference)
+    if unknown:
+        raise PilotGainsError(f"{path}: section {sorted(unknown)[0]!r} is not known; allowed: "
+                              f"{', '.join(reference)}")
+    return out
+
+
+class PaperPilot:
+    """The paper pilot (see the module docstring).
+
+    Parameters
+    ----------
+    dt : float
+        Simulation time step [s].
+    gain_scale : float
+        Global multiplier on every PID gain (the paper's Table 1: 0.9, 1.0, 1.1).
+    gains_file : path, optional
+        Gains YAML; default ``controllers/paper_pilot.yaml``.
+    """
+
+    def __init__(self, dt: float, gain_scale: float = 1.0, gains_file=None):
+        self.dt = float(dt)
+        self.gain_scale = float(gain_scale)
+        g = self.gains = load_gains(gains_file)
+        f = g["biodynamic_filter"]
+        self.filters = [BiodynamicFilter(dt, f["tau_p"], f["t_lead"], f["t_lag_i"], f["t_lag_n"])
+                        for _ in range(4)]
+        c, lo, la, di = g["collective"], g["longitudinal"], g["lateral"], g["directional"]
+        self.collective_pid = PID(dt, c["kp"], c["ki"], c["kd"], c["min"], c["max"],
+                                  integrator_limit=c["max"])
+        self.speed_pid = PID(dt, lo["speed_kp"], lo["speed_ki"], 0.0, -3.0, 3.0,
+                             integrator_limit=1.0)
+        self.ground_pid = PID(dt, lo["ground_kp"], lo["ground_ki"], 0.0, lo["min"], lo["max"])
+        self.pitch_pid = PID(dt, lo["pitch_kp"], lo["pitch_ki"], lo["pitch_kd"], lo["min"], lo["max"])
+        self.roll_pid = PID(dt, la["roll_kp"], la["roll_ki"], la["roll_kd"], la["min"], la["max"])
+        self.offset_pid = PID(dt, la["offset_kp"], la["offset_ki"], 0.0, -la["roll_limit"],
+                              la["roll_limit"])
+        self.heading_pid = PID(dt, di["heading_kp"], di["heading_ki"], di["heading_kd"],
+                               di["min"], di["max"])
+        self._airborne = False
+        self.pitch_base = 0.0
+        self._pids = (self.collective_pid, self.speed_pid, self.ground_pid, self.pitch_pid, self.roll_pid,
+                      self.offset_pid, self.heading_pid)
+        self.accel_filter = LowPass(dt, 0.5)
+        self.speed_ref = 0.0
+        self.accel_ref = 0.0
+        self.accel_limit = 0.0
+        self.pitch_ground = 0.0
+        self.collective0 = 0.0
+        self.pedal_bias = 0.0
+        self.lateral_bias = 0.0
+
+    # ------------------------------------------------------------------ interface
+    def reset(self, obs: Observation, command: Command, controls: Controls) -> None:
+        """Start from the current state and controls (bumpless)."""
+        self.speed_ref = obs.tas
+        self.accel_ref = 0.0
+        self.accel_limit = 0.0
+        self.pitch_ground = obs.pitch
+        self.collective0 = controls.collective
+        self._scale(command)
+        self.collective_pid.reset(controls.collective, command.torque - obs.torque)
+        self.speed_pid.reset(0.0, 0.0)
+        self.pitch_pid.reset(controls.longitudinal, 0.0)
+        self.ground_pid.reset(controls.longitudinal, 0.0)
+        self._airborne = not obs.on_ground
+        self.pitch_base = obs.pitch
+        self.roll_pid.reset(controls.lateral, 0.0)
+        self.offset_pid.reset(obs.roll, 0.0)
+        self.heading_pid.reset(controls.pedal, obs.yaw)
+        self.pedal_bias = 0.0
+        self.lateral_bias = 0.0
+        self.accel_filter.reset(0.0)
+        for flt, value in zip(self.filters, (controls.collective, controls.longitudinal,
+                                             controls.lateral, controls.pedal)):
+            flt.reset(value)
+
+    def _scale(self, command: Command) -> None:
+        k = self.gain_scale * command.gain_factor
+        for pid in self._pids:
+            pid.gain_scale = k
+
+    def step(self, obs: Observation, command: Command, controls: Controls) -> None:
+        """Update the four controls for the next step."""
+        g = self.gains
+        lo, la, di, co = g["longitudinal"], g["lateral"], g["directional"], g["collective"]
+        self._scale(command)
+        dt = self.dt
+
+        # ---- collective: torque tracking, hand-rate limited
+        # the hand-rate limit is a moving output limit of the PID, so that its conditional
+        # integration stops while the hand is rate-limited (no wind-up, small overshoot)
+        pid = self.collective_pid
+        prev = pid.output
+        pid.out_min = max(co["min"], prev - co["rate_limit"] * dt)
+        pid.out_max = min(co["max"], prev + co["rate_limit"] * dt)
+        # Nr awareness: a drooping rotor (engines at their limit) lowers the collective too
+        droop = obs.rotor_speed - co["rotor_speed_ref"]
+        nr_term = co["rotor_speed_gain"] * droop if droop < 0.0 else 0.0
+        coll = pid.step(command.torque - obs.torque + nr_term)
+
+        # ---- longitudinal: speed reference with limited acceleration
+        target = command.speed
+        if command.phase == "ground_roll":
+            a_lim = lo["ground_accel"]
+        elif command.oei:
+            a_lim = lo["oei_accel"] if command.liftoff_speed < command.toss else lo["vy_accel"]
+        else:
+            a_lim = lo["climb_accel"]
+        # the acceleration allowed builds up at the pilot's jerk limit (brake release)
+        jerk = lo["jerk"] * dt
+        if command.phase == "ground_roll" and self.accel_limit < a_lim - jerk:
+            self.accel_limit += jerk
+        else:
+            self.accel_limit = a_lim
+        dv = target - self.speed_ref
+        step_max = self.accel_limit * dt
+        if dv > step_max:
+            dv = step_max
+        elif dv < -step_max:
+            dv = -step_max
+        self.speed_ref += dv
+        self.accel_ref = dv / dt
+        e_v = self.speed_ref - obs.tas
+        # desired acceleration: the reference's own plus a PI correction of the speed error
+        a_des = self.accel_ref + self.speed_pid.step(e_v)
+        accel = self.accel_filter.step(obs.longitudinal_accel)
+        if obs.on_ground and command.phase == "ground_roll":
+            # on the runway the gear holds the attitude: the stick sets the disc tilt, so the
+            # pilot works the acceleration directly (PI on the acceleration error)
+            lon = self.ground_pid.step(a_des - accel)
+            self._airborne = False
+        else:
+            if not self._airborne:  # bumpless hand-over to the attitude loops
+                self._airborne = True
+                self.pitch_base = obs.pitch
+                self.pitch_pid.reset(self.ground_pid.output, 0.0)
+            # the attitude that gives this acceleration (small angles: a = -g d(theta)), plus
+            # disturbance compensation on the acceleration error
+            pitch_des = (self.pitch_base - a_des / 9.80665
+                         - lo["accel_gain"] * (a_des - accel))
+            if command.oei:
+                sink = -obs.climb_rate - lo["rod_limit"]
+                if sink > 0.0:
+                    pitch_des += lo["rod_gain"] * sink
+            pitch_des = clamp(pitch_des, lo["pitch_min"], lo["pitch_max"])
+            lon = self.pitch_pid.step(obs.pitch - pitch_des, -obs.pitch_rate)
+            self.ground_pid.reset(lon, 0.0)
+
+        # ---- lateral: centreline offset -> roll -> lateral cyclic
+        if obs.on_ground and command.phase == "ground_roll":
+            # on the runway the tyres hold the aircraft: a firmer hand on the drift
+            roll_des = (la["ground_offset_kp"] * obs.y - la["ground_drift_kd"] * obs.lateral_speed
+                        + self.offset_pid.step(obs.y))
+        else:
+            roll_des = self.offset_pid.step(obs.y) - la["drift_kd"] * obs.lateral_speed
+        roll_des = clamp(roll_des, -la["roll_limit"], la["roll_limit"])
+        lat = self.roll_pid.step(roll_des - obs.roll, obs.roll_rate)
+        lat += la["collective_coupling"] * (coll - self.collective0)
+
+        # ---- directional: zero heading (+ optional offset outer loop) -> pedal
+        heading_ref = -di["offset_kp"] * obs.y
+        ped = self.heading_pid.step(obs.yaw - heading_ref, -obs.yaw_rate)
+        ped += di["collective_coupling"] * (coll - self.collective0)
+
+        # ---- biodynamic filter on every channel, then the control limits
+        f0, f1, f2, f3 = self.filters
+        controls.collective = clamp(f0.step(coll), co["min"], co["max"])
+        controls.longitudinal = clamp(f1.step(lon), lo["min"], lo["max"])
+        controls.lateral = clamp(f2.step(lat), la["min"], la["max"])
+        controls.pedal = clamp(f3.step(ped), di["min"], di["max"])

@@ -1,0 +1,79 @@
+# Gains and filter constants of the paper pilot (controllers/paper_pilot.py).
+#
+# [PAPER] = shared/reference/roll_on_takeoff_paper.md, section III (structure) and IV (gain
+# schedule); the paper gives no numbers: its gains were found "by trial and error ... based on
+# the best engineering judgment", and so were these (mjroll, tuned on paper_fig5 and the
+# V_LO 35-70 kt / CDP 35-140 ft envelope). Units: SI, angles in rad, torque as a fraction of
+# 100 % (2828 shp). "stick" means blade pitch: collective at 0.75 R, cyclic B1 (> 0 forward)
+# and A1 (> 0 right), tail-rotor collective (> 0 nose left).
+# Every PID gain below is multiplied by the scenario's pilot.gain_scale (Table 1 of the paper)
+# and by the wheel-height schedule from liftoff to the CDP (procedure logic, mjroll.phases).
+
+biodynamic_filter:        # H_P(s) = exp(-tau_p s) (T_L s + 1) / ((T_I s + 1)(T_N s + 1))
+  tau_p_s: 0.15           # effective time delay ([DOSSIER] s11 gap 10: McRuer-Krendel values)
+  t_lead_s: 0.5           # T_L, lead
+  t_lag_i_s: 0.5          # T_I, lag: equal to the lead (the PIDs do the equalisation)
+  t_lag_n_s: 0.1          # T_N, neuromuscular lag
+
+collective:               # PID on the torque error -> collective pitch
+  kp: 0.1                 # [rad per unit torque]
+  ki: 0.25                # [rad/s per unit torque]: ~0.7 s closed-loop time constant
+  kd: 0.0
+  min_deg: 0.0
+  max_deg: 22.0
+  rate_limit_deg_s: 5.0   # collective travel rate of the pilot's hand
+  rotor_speed_ref: 0.995  # [-] Nr below which the pilot lowers the collective further
+  rotor_speed_gain: 3.0   # [torque fraction per Nr fraction] of droop below that
+
+longitudinal:
+  # outer loop: PI on true airspeed -> desired acceleration (added to the reference's own)
+  speed_kp: 0.15          # [m/s^2 per m/s]
+  speed_ki: 0.02          # [m/s^2 per m]
+  # speed reference: moves toward the target at most at these accelerations [m/s^2]
+  ground_accel: 0.45      # gentle acceleration on the runway
+  jerk: 0.03              # [m/s^3] rate at which the allowed acceleration builds up on the runway
+  climb_accel: 0.3        # after liftoff (V_CDP = V_LO: normally no change)
+  oei_accel: 1.8          # recovery acceleration to TOSS after the failure (V_CDP < TOSS)
+  vy_accel: 0.15          # moderate acceleration to V_Y (V_CDP >= TOSS), climbing meanwhile
+  # on the runway: PI on the acceleration error -> longitudinal cyclic
+  ground_kp: 0.05         # [rad per m/s^2]
+  ground_ki: 0.05         # [rad per m/s^2 s]
+  # airborne: desired attitude = attitude at liftoff - a/g - accel_gain (a_des - a)
+  accel_gain: 0.02        # disturbance compensation [rad per m/s^2 of acceleration error]
+  pitch_min_deg: -12.0
+  pitch_max_deg: 10.0
+  # rate-of-descent feedback after the failure: pull up when sinking faster than the limit
+  rod_limit_fpm: 900.0
+  rod_gain: 0.02          # [rad per m/s] above the limit
+  # inner loop: pitch attitude and rate -> longitudinal cyclic
+  pitch_kp: 0.4           # [rad B1 per rad]
+  pitch_ki: 0.1           # [rad B1 per rad s]
+  pitch_kd: 0.35          # [rad B1 per rad/s] of pitch rate (damping against over-tipping)
+  min_deg: -10.0
+  max_deg: 12.0
+
+lateral:
+  # outer: offset from the centreline -> desired roll (roll toward the centreline)
+  offset_kp: 0.02         # [rad per m]
+  offset_ki: 0.002        # [rad per m s]
+  drift_kd: 0.08          # [rad per m/s] of lateral speed
+  roll_limit_deg: 5.0
+  ground_offset_kp: 0.1   # [rad per m] on the runway (added to offset_kp)
+  ground_drift_kd: 0.6    # [rad per m/s] on the runway (instead of drift_kd)
+  # inner: roll attitude and rate -> lateral cyclic
+  roll_kp: 0.3
+  roll_ki: 0.05
+  roll_kd: 0.12
+  min_deg: -8.0
+  max_deg: 8.0
+  collective_coupling: 0.0  # [rad A1 per rad collective] anticipation
+
+directional:
+  # outer loop gain zero: constant zero-heading reference ([PAPER] III)
+  offset_kp: 0.0          # [rad heading per m of offset]
+  heading_kp: 0.6         # [rad pedal per rad heading]
+  heading_ki: 0.5
+  heading_kd: 0.4         # [rad pedal per rad/s of yaw rate]
+  min_deg: -15.0
+  max_deg: 30.0
+  collective_coupling: 1.0  # [rad pedal per rad collective]: anticipates the torque change
