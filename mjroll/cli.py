@@ -1,4 +1,4 @@
-"""Command line: ``mjroll run | validate | scenarios``.
+"""Command line: ``mjroll run | validate | scenarios | trim | speeds | power-curve | plot``.
 
 Every command that prints a table also takes ``--json`` (one JSON object on stdout). Bad
 input gives one line on stderr naming the file, key, value and what is allowed, and exit
@@ -14,12 +14,33 @@ import json
 import sys
 from pathlib import Path
 
-DEFAULT_SCENARIO = "towed"
+DEFAULT_SCENARIO = "paper_fig5"
 DEFAULT_NOTE = (
-    "default scenario: 'towed' (ground only: the rotor, airframe and pilot models are not "
-    "built yet; the paper's 45-kt continued takeoff, paper_fig5, becomes the default when "
-    "they are)"
+    "default scenario: 'paper_fig5' (the paper's continued takeoff: 21,000 lb, sea level ISA, "
+    "liftoff at 45 KTAS, engine failure at the 74-ft decision point)"
 )
+
+# The figures printed first for a takeoff (the rest is in summary.json).
+TAKEOFF_KEYS = (
+    "outcome", "reason", "liftoff_distance_ft", "cdp_distance_ft", "cto_distance_ft",
+    "takeoff_distance_ft", "time_s", "min_wheel_height_ft", "min_wheel_height_wheel",
+    "max_climb_rate_fpm", "min_climb_rate_fpm", "final_climb_rate_fpm", "max_lateral_drift_ft",
+    "toss_kt", "liftoff_speed_kt", "cdp_height_ft", "min_rotor_speed_pct",
+    "check_floor_15ft", "check_toss_reached", "check_end_reached", "check_contingency_2p5min",
+    "simulated_time_s", "wall_time_s", "real_time_factor",
+)
+
+
+class InputError(ValueError):
+    """A bad command-line value: the message names the option, the value and what is allowed."""
+
+
+def _check_range(option: str, value: float, low: float, high: float, unit: str) -> float:
+    import math
+
+    if not (math.isfinite(value) and low <= value <= high):
+        raise InputError(f"{option} {value:g}: allowed {low:g} to {high:g} {unit}")
+    return value
 
 EXIT_BAD_INPUT = 2
 EXIT_FAILED_OUTCOME = 3
@@ -75,7 +96,13 @@ def cmd_run(args) -> int:
         json.dump(summary, sys.stdout)
         sys.stdout.write("\n")
     else:
-        print_table(summary, title=f"mjroll run: {scenario.name} ({scenario.source})")
+        title = f"mjroll run: {scenario.name} ({scenario.source})"
+        if scenario.procedure.kind in ("continued_takeoff", "all_engines_takeoff"):
+            rows = {k: summary[k] for k in TAKEOFF_KEYS if k in summary}
+            print_table(rows, title=title)
+            print(f"  (all {len(summary)} figures in {summary_path})")
+        else:
+            print_table(summary, title=title)
         print(f"  wrote {summary_path} and {history_path}")
     if args.strict and result.outcome != "success":
         return EXIT_FAILED_OUTCOME
@@ -109,6 +136,171 @@ def cmd_scenarios(args) -> int:
     return 0
 
 
+def _trimmer(args):
+    from mjroll import units
+    from mjroll.trim import Trimmer
+
+    weight = _check_range("--weight-lb", args.weight_lb, 12000, 23000, "lb")
+    altitude = _check_range("--altitude-ft", args.altitude_ft, -1000, 15000, "ft")
+    temperature = None
+    if args.oat_c is not None:
+        temperature = _check_range("--oat-c", args.oat_c, -50, 55, "degC") + units.ZERO_CELSIUS
+    return Trimmer(weight * units.LB, altitude * units.FT, temperature)
+
+
+def _trim_dict(res) -> dict:
+    from mjroll import units
+
+    return {
+        "trimmed": bool(res.trimmed),
+        "speed_kt": res.airspeed / units.KT,
+        "climb_fpm": res.climb_rate / units.FPM,
+        "wheel_height_ft": (res.wheel_height / units.FT) if res.wheel_height < 1e3 else None,
+        "torque_pct": res.torque_pct,
+        "power_shp": res.power_required / units.HP,
+        "main_rotor_power_shp": res.main_rotor_power / units.HP,
+        "tail_rotor_power_shp": res.tail_rotor_power / units.HP,
+        "pitch_deg": res.pitch / units.DEG,
+        "roll_deg": res.roll / units.DEG,
+        "collective_deg": res.collective / units.DEG,
+        "longitudinal_cyclic_deg": res.longitudinal_cyclic / units.DEG,
+        "lateral_cyclic_deg": res.lateral_cyclic / units.DEG,
+        "pedal_deg": res.pedal / units.DEG,
+        "ground_effect_factor": res.diagnostics.get("main_kg"),
+        "residual": res.residual,
+    }
+
+
+def cmd_trim(args) -> int:
+    from mjroll import units
+    from mjroll.trim import OGE_HEIGHT
+
+    speed = _check_range("--speed-kt", args.speed_kt, 0, 150, "kt")
+    climb = _check_range("--climb-fpm", args.climb_fpm, -3000, 3000, "ft/min")
+    if speed > 0 and abs(climb * units.FPM) > speed * units.KT:
+        raise InputError(f"--climb-fpm {climb:g}: faster than the airspeed {speed:g} kt")
+    height = OGE_HEIGHT
+    if args.wheel_height_ft is not None:
+        height = _check_range("--wheel-height-ft", args.wheel_height_ft, 0.1, 1000, "ft") * units.FT
+    res = _trimmer(args).trim(speed * units.KT, climb * units.FPM, height)
+    out = _trim_dict(res)
+    if args.json:
+        json.dump(out, sys.stdout)
+        sys.stdout.write("\n")
+    else:
+        where = "out of ground effect" if out["wheel_height_ft"] is None else f"wheels {args.wheel_height_ft:g} ft up"
+        print_table(out, title=f"mjroll trim: {args.weight_lb:g} lb, {args.altitude_ft:g} ft, "
+                               f"{speed:g} KTAS, {climb:g} ft/min, {where}")
+    return 0 if res.trimmed else EXIT_FAILED_OUTCOME
+
+
+def cmd_speeds(args) -> int:
+    import numpy as np
+
+    from mjroll import units
+
+    trimmer = _trimmer(args)
+    d = trimmer.derived_speeds(power_curve_speeds=np.arange(0.0, 121.0, 5.0) * units.KT)
+    out = {
+        "v_min_kt": d["v_min"] / units.KT,
+        "toss_kt": d["toss"] / units.KT,
+        "v_y_kt": d["v_y"] / units.KT,
+        "minimum_power_speed_kt": d["minimum_power_speed"] / units.KT,
+        "oei_torque_pct": d["oei_torque_pct"],
+        "hover_oge_torque_pct": d["power_curve"][0].torque_pct,
+        "power_curve": [{"speed_kt": r.airspeed / units.KT,
+                         "torque_pct": r.torque_pct if r.trimmed else None}
+                        for r in d["power_curve"]],
+    }
+    if args.json:
+        json.dump(out, sys.stdout)
+        sys.stdout.write("\n")
+    else:
+        rows = {k: v for k, v in out.items() if k != "power_curve"}
+        print_table(rows, title=f"mjroll speeds: {args.weight_lb:g} lb, {args.altitude_ft:g} ft "
+                                f"(one-engine contingency torque {out['oei_torque_pct']:.1f} %)")
+        print("  level flight out of ground effect:")
+        for p in out["power_curve"]:
+            tq = "no trim" if p["torque_pct"] is None else f"{p['torque_pct']:6.1f} %"
+            print(f"    {p['speed_kt']:5.0f} kt  {tq}")
+    return 0
+
+
+def cmd_power_curve(args) -> int:
+    import numpy as np
+
+    from mjroll import units
+    from mjroll.plots import plot_power_curve
+
+    trimmer = _trimmer(args)
+    speeds = np.arange(0.0, 121.0, 5.0) * units.KT
+    curves = [{"label": "out of ground effect",
+               "speed": speeds,
+               "torque": np.array([r.torque_pct / 100 if r.trimmed else np.nan
+                                   for r in trimmer.power_curve(speeds)])}]
+    for h in args.wheel_heights_ft:
+        _check_range("--wheel-heights-ft", h, 0.1, 1000, "ft")
+        res = trimmer.power_curve(speeds, wheel_height=h * units.FT)
+        curves.append({"label": f"wheels {h:g} ft up", "speed": speeds,
+                       "torque": np.array([r.torque_pct / 100 if r.trimmed else np.nan for r in res])})
+    oei = trimmer.oei_torque_pct()
+    path = plot_power_curve(curves, args.out, ratings={"takeoff 100 %": 1.0,
+                                                        f"OEI contingency {oei:.0f} %": oei / 100},
+                            title=f"AH-64A level flight, {args.weight_lb:g} lb, {args.altitude_ft:g} ft")
+    print(f"wrote {path}")
+    return 0
+
+
+def _read_history(path):
+    """history.csv (suffixed units) back into SI arrays."""
+    import csv
+
+    import numpy as np
+
+    from mjroll.sim import HISTORY_CHANNELS
+
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    if not rows:
+        raise InputError(f"{path}: no samples")
+    hist = {}
+    for name, column, factor, _ in HISTORY_CHANNELS:
+        if column in rows[0]:
+            hist[name] = np.array([float(r[column]) if r[column] != "" else np.nan for r in rows]) * factor
+    hist["phase"] = np.array([r.get("phase", "") for r in rows])
+    return hist
+
+
+def cmd_plot(args) -> int:
+    from mjroll import units
+    from mjroll.plots import plot_takeoff
+
+    run_dir = Path(args.run_dir)
+    history_path = run_dir / "history.csv"
+    if not history_path.is_file():
+        raise InputError(f"{run_dir}: no history.csv (write one with mjroll run --out {run_dir})")
+    hist = _read_history(history_path)
+    toss = cdp = None
+    summary_path = run_dir / "summary.json"
+    title = run_dir.name
+    if summary_path.is_file():
+        s = json.loads(summary_path.read_text())
+        toss = s.get("toss_kt") and s["toss_kt"] * units.KT
+        cdp = s.get("cdp_height_ft") and s["cdp_height_ft"] * units.FT
+        title = s.get("scenario", title)
+    out = Path(args.out) if args.out else run_dir / "takeoff.png"
+    path = plot_takeoff(hist, out, title=title, toss=toss, cdp_height=cdp)
+    print(f"wrote {path}")
+    return 0
+
+
+def _add_condition_args(p):
+    p.add_argument("--weight-lb", type=float, required=True, help="gross weight [lb]")
+    p.add_argument("--altitude-ft", type=float, default=0.0, help="pressure altitude [ft] (default 0)")
+    p.add_argument("--oat-c", type=float, default=None, help="outside air temperature [degC] (default ISA)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="mjroll",
@@ -136,6 +328,30 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("scenarios", help="list the built-in scenarios")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_scenarios)
+
+    p = sub.add_parser("trim", help="steady trim: controls, attitude and torque")
+    _add_condition_args(p)
+    p.add_argument("--speed-kt", type=float, required=True, help="true airspeed [kt]")
+    p.add_argument("--climb-fpm", type=float, default=0.0, help="climb rate [ft/min] (default 0)")
+    p.add_argument("--wheel-height-ft", type=float, default=None,
+                   help="wheel height above the runway [ft] (default: out of ground effect)")
+    p.set_defaults(func=cmd_trim)
+
+    p = sub.add_parser("speeds", help="V_MIN, TOSS, V_Y and the level-flight power curve")
+    _add_condition_args(p)
+    p.set_defaults(func=cmd_speeds)
+
+    p = sub.add_parser("power-curve", help="plot torque required against airspeed")
+    _add_condition_args(p)
+    p.add_argument("--out", required=True, metavar="FILE.png")
+    p.add_argument("--wheel-heights-ft", type=lambda t: [float(v) for v in t.split(",") if v],
+                   default=[5.0, 15.0, 30.0], help="comma-separated wheel heights [ft] (default 5,15,30)")
+    p.set_defaults(func=cmd_power_curve)
+
+    p = sub.add_parser("plot", help="draw a run's time histories (the paper's Fig. 5 layout)")
+    p.add_argument("run_dir", metavar="RUN_DIR", help="folder written by mjroll run --out")
+    p.add_argument("--out", metavar="FILE.png", help="default: RUN_DIR/takeoff.png")
+    p.set_defaults(func=cmd_plot)
     return parser
 
 
@@ -147,7 +363,7 @@ def main(argv=None) -> int:
 
     try:
         return args.func(args)
-    except (ScenarioError, NotAvailableError) as err:
+    except (ScenarioError, NotAvailableError, InputError) as err:
         if args.debug:
             raise
         print(f"mjroll: error: {err}", file=sys.stderr)

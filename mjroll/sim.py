@@ -162,7 +162,7 @@ class RunResult:
         The validated scenario that was run.
     history : dict of str -> ndarray
         Equal-length arrays, one per entry of :data:`HISTORY_NAMES` (NaN where a channel
-        does not apply), plus ``phase`` (array of str).
+        does not apply), plus ``phase`` (array of str) and ``qpos`` ((n, nq) MuJoCo positions).
     summary : dict
         SI scalars and the strings ``outcome`` and ``reason``.
     """
@@ -181,9 +181,10 @@ class RunResult:
 class Recorder:
     """Preallocated history buffer, filled every ``every`` steps (no per-step allocation)."""
 
-    def __init__(self, capacity: int):
+    def __init__(self, capacity: int, nq: int = 0):
         self.buffer = np.full((capacity, len(HISTORY_NAMES)), np.nan)
         self.phase = np.empty(capacity, dtype=object)
+        self.qpos = np.zeros((capacity, nq))
         self.n = 0
 
     def record(self, vehicle: Vehicle, t: float, phase: str, tow_force: float,
@@ -206,6 +207,7 @@ class Recorder:
         row[15:18] = d.sensordata[vehicle._touch_adr]
         row[18:21] = vehicle.strut_strokes()
         row[21] = tow_force
+        self.qpos[self.n] = q
         if flight is not None:
             c = flight.controls
             out = flight.out
@@ -234,6 +236,7 @@ class Recorder:
     def arrays(self) -> dict:
         out = {name: self.buffer[: self.n, i].copy() for i, name in enumerate(HISTORY_NAMES)}
         out["phase"] = np.array(self.phase[: self.n], dtype=str)
+        out["qpos"] = self.qpos[: self.n].copy()  # (n, nq): MuJoCo qpos, for rendering
         return out
 
 
@@ -591,7 +594,7 @@ def run(scenario, progress=None) -> RunResult:
     max_distance = scenario.stop.max_distance
     every = max(1, int(round(1.0 / (scenario.outputs.history_rate * dt))))
     n_steps = int(math.ceil(t_max / dt - 1e-9))
-    recorder = Recorder(n_steps // every + 2)
+    recorder = Recorder(n_steps // every + 2, vehicle.model.nq)
     t0 = vehicle.time
     x0 = float(vehicle.data.qpos[0])
     recorder.record(vehicle, 0.0, procedure.phase, 0.0, flight)

@@ -78,12 +78,61 @@ def test_run_writes_summary_and_history_with_suffixed_columns(tmp_path):
     assert all(col == "phase" or "_" in col for col in header)
 
 
-def test_default_run_says_it_is_the_ground_scenario(tmp_path):
-    # The README's main job: `mjroll run` with no scenario. Shortened here with --set.
-    proc = _run_cli("run", "--set", "stop.max_distance_m=20", "--out", str(tmp_path / "d"))
+def test_default_run_is_the_paper_continued_takeoff(tmp_path):
+    # The README's main job: `mjroll run` with no scenario, then `mjroll plot` of its output.
+    proc = _run_cli("run", "--out", str(tmp_path / "d"))
     assert proc.returncode == 0, proc.stderr
-    assert "towed" in proc.stderr and "not built yet" in proc.stderr
-    assert "outcome" in proc.stdout and "success" in proc.stdout
+    assert "paper_fig5" in proc.stderr
+    for key in ("cto_distance_ft", "min_wheel_height_ft", "outcome"):
+        assert key in proc.stdout
+    summary = json.loads((tmp_path / "d" / "summary.json").read_text())
+    required = ("outcome", "reason", "liftoff_distance_ft", "cdp_distance_ft", "cto_distance_ft",
+                "takeoff_distance_ft", "time_s", "min_wheel_height_ft", "min_wheel_height_wheel",
+                "max_climb_rate_fpm", "min_climb_rate_fpm", "final_climb_rate_fpm",
+                "max_lateral_drift_ft", "simulated_time_s", "wall_time_s")
+    assert set(required) <= set(summary), set(required) - set(summary)
+    assert summary["outcome"] == "success" and summary["takeoff_distance_ft"] is None
+    header = (tmp_path / "d" / "history.csv").read_text().splitlines()[0].split(",")
+    fig5 = ("collective_deg", "torque_pct", "longitudinal_cyclic_deg", "tas_kt", "pitch_deg",
+            "wheel_height_left_ft", "wheel_height_tail_ft", "climb_rate_fpm", "distance_ft",
+            "lateral_cyclic_deg", "pedal_deg", "roll_deg", "yaw_deg", "lateral_offset_ft", "phase")
+    assert set(fig5) <= set(header)
+    plot = _run_cli("plot", str(tmp_path / "d"))
+    assert plot.returncode == 0, plot.stderr
+    png = (tmp_path / "d" / "takeoff.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 50_000
+
+
+def test_trim_and_speeds_commands_give_the_documented_json():
+    trim = _run_cli("trim", "--weight-lb", "21000", "--altitude-ft", "0", "--oat-c", "15",
+                    "--speed-kt", "61", "--climb-fpm", "100", "--json")
+    assert trim.returncode == 0, trim.stderr
+    t = json.loads(trim.stdout)
+    assert t["trimmed"] is True
+    for key in ("torque_pct", "power_shp", "pitch_deg", "roll_deg", "collective_deg"):
+        assert isinstance(t[key], float), key
+    assert t["power_shp"] == pytest.approx(28.28 * t["torque_pct"], rel=1e-6)
+    speeds = _run_cli("speeds", "--weight-lb", "21000", "--altitude-ft", "0", "--oat-c", "15", "--json")
+    assert speeds.returncode == 0, speeds.stderr
+    s = json.loads(speeds.stdout)
+    assert s["v_min_kt"] < s["toss_kt"] < s["v_y_kt"]
+    curve = s["power_curve"]
+    assert curve[0]["speed_kt"] == 0 and curve[-1]["speed_kt"] == 120
+    assert all(set(p) == {"speed_kt", "torque_pct"} for p in curve)
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["trim", "--weight-lb", "90000", "--speed-kt", "60"], "--weight-lb 90000: allowed"),
+    (["trim", "--weight-lb", "21000", "--speed-kt", "-5"], "--speed-kt -5: allowed"),
+    (["trim", "--weight-lb", "21000", "--speed-kt", "10", "--climb-fpm", "2500"], "faster than the airspeed"),
+    (["speeds", "--weight-lb", "21000", "--oat-c", "80"], "--oat-c 80: allowed"),
+    (["plot", "/nonexistent/run"], "no history.csv"),
+])
+def test_bad_command_line_values_give_one_line(args, needle):
+    proc = _run_cli(*args)
+    assert proc.returncode == 2, proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and needle in lines[0], proc.stderr
 
 
 def test_validate_every_shipped_scenario():
