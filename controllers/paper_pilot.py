@@ -121,6 +121,7 @@ class PaperPilot:
         self.heading_pid = PID(dt, di["heading_kp"], di["heading_ki"], di["heading_kd"],
                                di["min"], di["max"])
         self._airborne = False
+        self._k = None
         self.pitch_base = 0.0
         self._pids = (self.collective_pid, self.speed_pid, self.ground_pid, self.pitch_pid, self.roll_pid,
                       self.offset_pid, self.heading_pid)
@@ -139,6 +140,7 @@ class PaperPilot:
         self.speed_ref = obs.tas
         self.accel_ref = 0.0
         self.accel_limit = 0.0
+        self._k = None
         self.pitch_ground = obs.pitch
         self.collective0 = controls.collective
         self._scale(command)
@@ -160,8 +162,10 @@ class PaperPilot:
 
     def _scale(self, command: Command) -> None:
         k = self.gain_scale * command.gain_factor
-        for pid in self._pids:
-            pid.gain_scale = k
+        if k != self._k:
+            self._k = k
+            for pid in self._pids:
+                pid.gain_scale = k
 
     def step(self, obs: Observation, command: Command, controls: Controls) -> None:
         """Update the four controls for the next step."""
@@ -211,8 +215,10 @@ class PaperPilot:
         if obs.on_ground and command.phase == "ground_roll":
             # on the runway the gear holds the attitude: the stick sets the disc tilt, so the
             # pilot works the acceleration directly (PI on the acceleration error)
+            if self._airborne:  # touched down again: bumpless hand-back
+                self._airborne = False
+                self.ground_pid.reset(self.pitch_pid.output, 0.0)
             lon = self.ground_pid.step(a_des - accel)
-            self._airborne = False
         else:
             if not self._airborne:  # bumpless hand-over to the attitude loops
                 self._airborne = True
@@ -228,7 +234,6 @@ class PaperPilot:
                     pitch_des += lo["rod_gain"] * sink
             pitch_des = clamp(pitch_des, lo["pitch_min"], lo["pitch_max"])
             lon = self.pitch_pid.step(obs.pitch - pitch_des, -obs.pitch_rate)
-            self.ground_pid.reset(lon, 0.0)
 
         # ---- lateral: centreline offset -> roll -> lateral cyclic
         if obs.on_ground and command.phase == "ground_roll":

@@ -95,7 +95,10 @@ class Flight:
         self._prev_ground_speed = None
         self._accel = 0.0
         wheel_site = vehicle._wheel_site
-        self._site_z = [(int(wheel_site[k]), float(vehicle.tire_radii[k])) for k in range(3)]
+        self._radii = tuple(float(r) for r in vehicle.tire_radii)
+        self._wind = tuple(float(c) for c in self.wind)
+        self._wheel_site_ids = tuple(int(k) for k in wheel_site)
+        self._site_xpos = vehicle.data.site_xpos
         self._touch = [int(a) for a in vehicle._touch_adr]
 
     # ------------------------------------------------------------------ stepping
@@ -113,7 +116,7 @@ class Flight:
         st[ST_OMEGA_TAIL] = self.omega_tail * nr
         flight_wrench(*self._args)
         out = self.out
-        p_rotors = out[6] + out[7]
+        p_rotors = float(out[6]) + float(out[7])
         # governor: ask for the rotors' power plus what restores 100 % Nr within its time
         # constant; the engines deliver what they can (mjroll.engine)
         p_governor = self._kinetic_scale * nr * (1.0 - nr) * self._governor_rate
@@ -146,9 +149,11 @@ class Flight:
     # ------------------------------------------------------------------ pilot's view
     def observe(self, obs: Observation, t: float, x0: float, y0: float) -> None:
         """Update ``obs`` in place from the current state (after ``vehicle.step()``)."""
-        q, v = self._qpos, self._qvel
         rq, rv = self._rq, self._rv
-        w, qx, qy, qz = q[rq + 3], q[rq + 4], q[rq + 5], q[rq + 6]
+        # one conversion to Python floats: scalar arithmetic on them is ~3x cheaper than on
+        # numpy scalars, and everything the pilot reads stays a plain float
+        x, y, _, w, qx, qy, qz = self._qpos[rq:rq + 7].tolist()
+        vx, vy, vz, p, qq, r = self._qvel[rv:rv + 6].tolist()
         # Euler angles (aerospace sense) from the quaternion of a y-left, z-up body frame
         r00 = 1.0 - 2.0 * (qy * qy + qz * qz)
         r10 = 2.0 * (qx * qy + w * qz)
@@ -158,36 +163,37 @@ class Flight:
         obs.pitch = math.asin(max(-1.0, min(1.0, r20)))
         obs.roll = math.atan2(r21, r22)
         obs.yaw = -math.atan2(r10, r00)
-        p, qq, r = v[rv + 3], v[rv + 4], v[rv + 5]
         obs.roll_rate = p
         obs.pitch_rate = -qq
         obs.yaw_rate = -r
-        vx, vy, vz = v[rv], v[rv + 1], v[rv + 2]
-        ax, ay, az = vx - self.wind[0], vy - self.wind[1], vz - self.wind[2]
+        wx, wy, wz = self._wind
+        ax, ay, az = vx - wx, vy - wy, vz - wz
         obs.tas = math.sqrt(ax * ax + ay * ay + az * az)
         obs.ground_speed = vx
         obs.climb_rate = vz
         obs.lateral_speed = -vy
         obs.time = t
         obs.dt = self.dt
-        obs.x = q[rq] - x0
-        obs.y = q[rq + 1] - y0
+        obs.x = x - x0
+        obs.y = y - y0
         if self._prev_ground_speed is not None:
             raw = (vx - self._prev_ground_speed) / self.dt
             self._accel += (raw - self._accel) * (self.dt / 0.2)
         self._prev_ground_speed = vx
         obs.longitudinal_accel = self._accel
-        xpos = self.vehicle.data.site_xpos
-        (s0, r0), (s1, r1), (s2, r2) = self._site_z
-        h0 = xpos[s0, 2] - r0
-        h1 = xpos[s1, 2] - r1
-        h2 = xpos[s2, 2] - r2
+        xpos = self._site_xpos
+        s0, s1, s2 = self._wheel_site_ids
+        r0, r1, r2 = self._radii
+        h0 = float(xpos[s0, 2]) - r0
+        h1 = float(xpos[s1, 2]) - r1
+        h2 = float(xpos[s2, 2]) - r2
         hm = h0 if h0 < h1 else h1
         obs.wheel_height_main = hm
         obs.wheel_height_tail = h2
         obs.wheel_height_min = hm if hm < h2 else h2
         sd = self.vehicle.data.sensordata
-        obs.on_ground = (sd[self._touch[0]] + sd[self._touch[1]] + sd[self._touch[2]]) > 0.0
+        t0, t1, t2 = self._touch
+        obs.on_ground = (float(sd[t0]) + float(sd[t1]) + float(sd[t2])) > 0.0
         e = self.engine
         nr = self.rotor_speed
         # the torque gauge: engine power over the power that 100 % torque gives at this Nr

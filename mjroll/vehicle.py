@@ -37,6 +37,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from mjroll._jit import njit
 from mjroll.frames import euler_from_quat, quat_to_matrix
 
 WHEELS = ("left", "right", "tail")
@@ -114,6 +115,63 @@ class GearGeometry:
     strut_stiffness: np.ndarray  # [N/m] per strut
     rolling_friction: float  # [-]
     unsprung_mass: float  # [kg]
+
+
+@njit(cache=True)
+def _pre_step(qpos, rq, force_acc, moment_acc, xfrc, sensordata, qvel, qfrc, site_xpos,
+              wheel_dof, touch_adr, wheel_radius, wheel_site, mu, eps):
+    """Flush the body-frame wrench to ``xfrc`` (world, R(q) from qpos) and set the rolling
+    resistance axle torques (see :meth:`Vehicle.step`); scalar code, no allocation."""
+    w = qpos[rq + 3]
+    x = qpos[rq + 4]
+    y = qpos[rq + 5]
+    z = qpos[rq + 6]
+    r00 = 1 - 2 * (y * y + z * z)
+    r01 = 2 * (x * y - w * z)
+    r02 = 2 * (x * z + w * y)
+    r10 = 2 * (x * y + w * z)
+    r11 = 1 - 2 * (x * x + z * z)
+    r12 = 2 * (y * z - w * x)
+    r20 = 2 * (x * z - w * y)
+    r21 = 2 * (y * z + w * x)
+    r22 = 1 - 2 * (x * x + y * y)
+    fx, fy, fz = force_acc[0], force_acc[1], force_acc[2]
+    mx, my, mz = moment_acc[0], moment_acc[1], moment_acc[2]
+    xfrc[0] = r00 * fx + r01 * fy + r02 * fz
+    xfrc[1] = r10 * fx + r11 * fy + r12 * fz
+    xfrc[2] = r20 * fx + r21 * fy + r22 * fz
+    xfrc[3] = r00 * mx + r01 * my + r02 * mz
+    xfrc[4] = r10 * mx + r11 * my + r12 * mz
+    xfrc[5] = r20 * mx + r21 * my + r22 * mz
+    for i in range(3):
+        force_acc[i] = 0.0
+        moment_acc[i] = 0.0
+    for k in range(wheel_dof.shape[0]):
+        dof = wheel_dof[k]
+        load = sensordata[touch_adr[k]]
+        if load <= 0.0:
+            qfrc[dof] = 0.0
+            continue
+        radius = wheel_radius[k]
+        rho = 0.5 * (site_xpos[wheel_site[k], 2] + radius)
+        if rho > radius:
+            rho = radius
+        qfrc[dof] = -mu * load * rho * math.tanh(qvel[dof] * rho / eps)
+
+
+@njit(cache=True)
+def _post_step(warning_number, total, qpos, rq, qvel, rv):
+    """(code, new warning total): code 0 fine, 1 a new MuJoCo warning, 2 non-finite state."""
+    t = 0
+    for i in range(warning_number.shape[0]):
+        t += warning_number[i]
+    if t != total:
+        return 1, t
+    z = qpos[rq + 2]
+    vx = qvel[rv]
+    if not (math.isfinite(z) and math.isfinite(vx) and abs(z) < 1e5 and abs(vx) < 1e4):
+        return 2, t
+    return 0, t
 
 
 class Vehicle:
@@ -208,6 +266,15 @@ class Vehicle:
         self._warning_total = 0
         self._key_parked = m.key("parked").id
         self._extended = None
+        d = self.data
+        self._pre_args = (
+            d.qpos, self._root_qpos, self._force_body, self._moment_body,
+            d.xfrc_applied[self.fuselage_id], d.sensordata, d.qvel, d.qfrc_applied, d.site_xpos,
+            self._wheel_dof.astype(np.int64), self._touch_adr.astype(np.int64),
+            self._wheel_radius.astype(np.float64), self._wheel_site.astype(np.int64),
+            float(self.gear.rolling_friction), float(ROLLING_SPEED_EPS),
+        )
+        self._post_args = (d.qpos, self._root_qpos, d.qvel, self._root_dof)
         self.reset()
 
     # ------------------------------------------------------------------ set-up
@@ -492,11 +559,20 @@ class Vehicle:
     # ------------------------------------------------------------------ stepping
     def step(self) -> None:
         """Apply the accumulated wrench and rolling resistance, advance one time step, and
-        raise :class:`SimulationError` on a MuJoCo warning or a non-finite state."""
-        self._flush_wrench()
-        self._apply_rolling_resistance()
+        raise :class:`SimulationError` on a MuJoCo warning or a non-finite state.
+
+        The wrench flush and the rolling resistance are the same computations as
+        :meth:`_flush_wrench` and :meth:`_apply_rolling_resistance` (kept as the readable
+        reference), done by one compiled kernel; so is the check after the step."""
+        _pre_step(*self._pre_args)
         mujoco.mj_step(self.model, self.data)
-        self.check()
+        code, total = _post_step(self._warning_view, self._warning_total, *self._post_args)
+        if code:
+            d = self.data
+            self._warning_total = int(total)
+            if code == 1:
+                raise SimulationError("mujoco_warning", _LAST_WARNING[0] or "MuJoCo warning", d.time)
+            raise SimulationError("non_finite", "non-finite or runaway fuselage state", d.time)
 
     def check(self) -> None:
         """Raise :class:`SimulationError` if MuJoCo warned or the state is not finite."""

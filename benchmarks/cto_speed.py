@@ -1,0 +1,78 @@
+"""Wall time of the paper's continued takeoff, next to the bare MuJoCo floor.
+
+Runs ``paper_fig5`` several times in this process (after one warm-up run that pays for the
+numba cache load and imports) and prints the median wall time and real-time factor
+(simulated seconds per wall second). The floor is the cost of the bare ``mj_step`` of the
+same model at the same time step for the same number of steps, measured on the gear (parked)
+and airborne (gravity switched off so the aircraft stays in the air), weighted by how many
+steps of the takeoff were on the ground and in the air.
+
+Usage: ``python benchmarks/cto_speed.py [--runs 5] [--timestep-s 0.004]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import mujoco
+import numpy as np
+
+from mjroll.config import builtin_scenario_path, load_scenario
+from mjroll.sim import build_vehicle, run
+
+
+def _bare_step_cost(scenario, airborne: bool, n: int = 5000) -> float:
+    v = build_vehicle(scenario)
+    m, d = v.model, v.data
+    if airborne:
+        m.opt.gravity[:] = 0.0
+        v.reset(drop_height=50.0)
+        d.qvel[0] = 25.0
+    else:
+        v.reset()
+        for _ in range(500):
+            mujoco.mj_step(m, d)
+    t0 = time.perf_counter()
+    for _ in range(n):
+        mujoco.mj_step(m, d)
+    return (time.perf_counter() - t0) / n
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--timestep-s", type=float, default=None, help="default: the scenario's")
+    args = ap.parse_args()
+    overrides = [f"simulation.timestep_s={args.timestep_s}"] if args.timestep_s else []
+    scenario = load_scenario(builtin_scenario_path("paper_fig5"), overrides=overrides)
+    run(scenario)  # warm-up
+    walls, result = [], None
+    for _ in range(args.runs):
+        t0 = time.perf_counter()
+        result = run(scenario)
+        walls.append(time.perf_counter() - t0)
+    s = result.summary
+    sim_time = s["simulated_time"]
+    dt = s["timestep"]
+    steps = int(round(sim_time / dt))
+    on_ground = float(np.mean(result.history["phase"] == "ground_roll"))
+    t_ground = _bare_step_cost(scenario, airborne=False)
+    t_air = _bare_step_cost(scenario, airborne=True)
+    floor = steps * (on_ground * t_ground + (1.0 - on_ground) * t_air)
+    wall = statistics.median(walls)
+    print(f"paper_fig5: {sim_time:.1f} s simulated in {steps} steps of {dt * 1e3:g} ms (RK4), "
+          f"outcome {s['outcome']}")
+    print(f"  median wall time over {args.runs} runs: {wall:.3f} s "
+          f"(min {min(walls):.3f}, max {max(walls):.3f})")
+    print(f"  real-time factor: {sim_time / wall:.1f}x (one core)")
+    print(f"  per step: {wall / steps * 1e6:.1f} us")
+    print(f"  floor, bare mj_step of the same model: {t_ground * 1e6:.1f} us on the gear, "
+          f"{t_air * 1e6:.1f} us airborne; {floor:.3f} s for this run = "
+          f"{sim_time / floor:.1f}x real time")
+    print(f"  mjroll overhead above the floor: {(wall - floor) / steps * 1e6:.1f} us per step")
+
+
+if __name__ == "__main__":
+    main()
