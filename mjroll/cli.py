@@ -352,6 +352,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("run_dir", metavar="RUN_DIR", help="folder written by mjroll run --out")
     p.add_argument("--out", metavar="FILE.png", help="default: RUN_DIR/takeoff.png")
     p.set_defaults(func=cmd_plot)
+
+    from mjroll import sweep
+    sweep.register(sub)  # mjroll sweep SPEC.yaml -> sweep.command
+    from mjroll import render  # sets MUJOCO_GL=egl before mujoco loads
+    render.register(sub)  # mjroll render [SCENARIO] --out FILE.mp4 -> render.command
     return parser
 
 
@@ -359,11 +364,12 @@ def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     from mjroll.config import ScenarioError
+    from mjroll.forces import AircraftDataError
     from mjroll.sim import NotAvailableError
 
     try:
         return args.func(args)
-    except (ScenarioError, NotAvailableError, InputError) as err:
+    except (ScenarioError, NotAvailableError, InputError, AircraftDataError) as err:
         if args.debug:
             raise
         print(f"mjroll: error: {err}", file=sys.stderr)

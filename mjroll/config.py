@@ -878,6 +878,9 @@ def scenario_from_dict(data: Any, source: str = "<string>") -> Scenario:
 
     _cross_check_procedure(check, sections["procedure"], written["procedure"], raw_procedure)
     proc = sections["procedure"]
+    if proc["kind"] != "fixed_controls" and sections["initial"].get("airspeed") is not None:
+        check.fail("initial.airspeed_kt", f"an airborne start is only for procedure.kind "
+                                          f"'fixed_controls', not {proc['kind']!r}")
     if proc["kind"] == "fixed_controls" and sections["initial"].get("airspeed") is None:
         if proc.get("collective") is None:
             check.fail("procedure.collective_deg",

@@ -19,8 +19,10 @@ Speed
 -----
 Shadows, reflections and multi-sampling are off (``model.vis.quality.offsamples = 0``, scene
 flags ``mjRND_SHADOW`` / ``mjRND_REFLECTION`` cleared): about 5x faster than MuJoCo's
-defaults. Measured on the 2-core machine at 640x360 (chase camera, overlay on): ~19 ms per
-frame in total (render + overlay + encoding), see the README section on videos.
+defaults. Measured on the shared 2-core machine at 640x360, chase camera: ~16-20 ms per frame
+to render, ~1 ms for the overlay, ~28 ms per frame in all with H.264 encoding (the example
+video: 657 frames in 19 s); ``side_view`` (two views) costs ~1.7x. Under load from other
+processes these numbers double.
 
 Cameras
 -------
@@ -30,7 +32,8 @@ stays in frame through the whole climb while the runway moves past. ``chase`` is
 to the right of the aircraft, looking slightly down; ``side`` is abeam on the right. Any
 other name is a camera of the model (``cockpit``, ``tower``; the MJCF's own ``chase``/``side``
 cameras are reachable as ``mjcf:chase``/``mjcf:side``). ``side_view=True`` stacks the side
-view below the main view in the same frame (each gets half the height).
+view below the main view in the same frame (each gets half the height, and the scripted
+cameras come closer by :data:`STACKED_DISTANCE_SCALE` so the aircraft keeps a useful size).
 
 Rotors
 ------
@@ -86,6 +89,9 @@ SCRIPTED_CAMERAS = {
     "chase": (24.0, 25.0, -10.0),
     "side": (26.0, 90.0, -4.0),
 }
+STACKED_DISTANCE_SCALE = 0.7
+"""Distance factor of the scripted cameras when two views are stacked (half-height strips:
+the vertical field of view is fixed, so a half-height view would halve the aircraft)."""
 LOOKAT_OFFSET = np.array([0.0, 0.0, 1.0])
 """[m] world offset of the scripted cameras' target from the fuselage origin (the CG)."""
 
@@ -293,6 +299,10 @@ class HistoryRenderer:
         self.views = [camera] + (["side"] if side_view else [])
         heights = [height] if not side_view else [height // 2, height - height // 2]
         self._cameras = [self._make_camera(name) for name in self.views]
+        if side_view:  # half-height strips: come closer so the aircraft keeps its size
+            for cam in self._cameras:
+                if not isinstance(cam, str):
+                    cam.distance *= STACKED_DISTANCE_SCALE
         self._renderers = {}
         try:
             for h in heights:
@@ -385,8 +395,10 @@ class HistoryRenderer:
     # ------------------------------------------------------------------ drawing
     def overlay_lines(self, t: float) -> list[str]:
         """The overlay text at time t."""
-        def fmt(value, spec):
-            return format(value, spec) if math.isfinite(value) else "--"
+        def fmt(value, spec):  # "--" for a missing value, padded to the field width
+            if math.isfinite(value):
+                return format(value, spec)
+            return "--".rjust(int(spec.split(".")[0]))
 
         heights = [self.channel_at(f"wheel_height_{w}", t) for w in ("left", "right", "tail")]
         finite = [h for h in heights if math.isfinite(h)]

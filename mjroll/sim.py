@@ -426,8 +426,12 @@ class Takeoff(Procedure):
                 f"{proc.kind!r} needs a pilot; allowed: a 'module.path:ClassName' such as "
                 f"controllers.paper_pilot:PaperPilot")
         cls = load_controller(pilot_cfg.controller, scenario.source)
-        self.pilot = cls(dt=vehicle.timestep, gain_scale=pilot_cfg.gain_scale,
-                         gains_file=pilot_cfg.gains_file)
+        try:
+            self.pilot = cls(dt=vehicle.timestep, gain_scale=pilot_cfg.gain_scale,
+                             gains_file=pilot_cfg.gains_file)
+        except (ValueError, TypeError, OSError) as exc:
+            raise NotAvailableError(f"{scenario.source}: pilot.controller = "
+                                    f"{pilot_cfg.controller!r}: {exc}") from None
         self.abort = None
         self.x0 = self.y0 = 0.0
         self.min_rotor_speed = flight.data.drive.min_rotor_speed_pct * 0.01

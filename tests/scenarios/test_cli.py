@@ -166,3 +166,21 @@ def test_same_scenario_twice_gives_identical_numbers():
     for key, value in a.summary.items():
         if key not in ("wall_time", "real_time_factor"):
             assert b.summary[key] == value, key
+
+
+def test_bad_gains_file_is_one_line(tmp_path):
+    gains = tmp_path / "gains.yaml"
+    gains.write_text("collective: {kp: fast}\n")
+    path = tmp_path / "to.yaml"
+    path.write_text(VALID.replace("{kind: parked}", "{kind: all_engines_takeoff, liftoff_speed_kt: 45, toss_kt: 61}")
+                    + "pilot: {controller: 'controllers.paper_pilot:PaperPilot', gains_file: gains.yaml}\n")
+    proc = _run_cli("run", str(path), "--out", str(tmp_path / "o"))
+    assert proc.returncode == 2, proc.stderr
+    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and "collective.kp" in lines[0] and "fast" in lines[0], proc.stderr
+
+
+def test_airborne_start_only_for_fixed_controls():
+    text = VALID.replace("{kind: parked}", "{kind: all_engines_takeoff, liftoff_speed_kt: 45}")
+    with pytest.raises(config.ScenarioError, match="initial.airspeed_kt"):
+        config.load_scenario_text(text + "initial: {airspeed_kt: 60}\n")
