@@ -52,6 +52,7 @@ from __future__ import annotations
 
 import argparse
 import decimal
+import difflib
 import hashlib
 import itertools
 import json
@@ -95,6 +96,8 @@ WALL_CLOCK_KEYS = ("wall_time_s", "real_time_factor")
 
 CLUSTER_HINT = "pip install 'mjroll[cluster]'"
 
+_NO_VALUE = object()  # "no value given" in SweepError
+
 _KEY_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)?$")
 
 
@@ -119,14 +122,14 @@ class SweepError(ValueError):
         The offending value (None when there is none).
     """
 
-    def __init__(self, file, key=None, allowed="", value=config._NO_VALUE):
+    def __init__(self, file, key=None, allowed="", value=_NO_VALUE):
         self.file = str(file)
         self.key = key
-        self.value = None if value is config._NO_VALUE else value
+        self.value = None if value is _NO_VALUE else value
         text = config._one_line(self.file)
         if key is not None:
             text += ": " + config._one_line(key)
-            if value is not config._NO_VALUE:
+            if value is not _NO_VALUE:
                 text += " = " + config._one_line(config._show(value))
         text += ": " + config._one_line(allowed)
         super().__init__(text)
@@ -335,7 +338,7 @@ def _resolve_scenario(entry: Any, spec_path: Path) -> Path:
     if not isinstance(entry, str) or not entry.strip():
         raise SweepError(spec_path, "scenario", "must be a built-in scenario name or a path to a "
                          "scenario file (relative to the spec)",
-                         entry if entry is not None else config._NO_VALUE)
+                         entry if entry is not None else _NO_VALUE)
     p = Path(entry)
     relative = p if p.is_absolute() else spec_path.parent / p
     if p.suffix in (".yaml", ".yml") or "/" in entry or os.sep in entry or relative.exists():
@@ -374,8 +377,6 @@ def _read_spec(path: Path) -> dict:
                          f"{', '.join(SPEC_KEYS)}, not {config._type_name(data)}")
     for key in data:
         if key not in SPEC_KEYS:
-            import difflib
-
             close = difflib.get_close_matches(str(key), SPEC_KEYS, n=1)
             hint = f"did you mean '{close[0]}'?" if close else f"allowed: {', '.join(SPEC_KEYS)}"
             raise SweepError(path, config._key_text(key), f"unknown key; {hint}")
@@ -389,7 +390,7 @@ def _check_overrides_mapping(path: Path, section: str, raw: Any, required: bool)
         what = "a non-empty mapping" if required else "a mapping"
         raise SweepError(path, section, f"must be {what} of scenario keys (section.key_unit) to "
                          f"values, e.g. procedure.liftoff_speed_kt: [40, 45]",
-                         raw if raw is not None else config._NO_VALUE)
+                         raw if raw is not None else _NO_VALUE)
     for key in raw:
         if not isinstance(key, str) or not _KEY_RE.match(key):
             raise SweepError(path, f"{section}: {config._key_text(key)}", "keys are scenario "
@@ -718,6 +719,26 @@ def _run_in_process(todo, scenario_path, emit):
         emit(run_point(scenario_path, point.overrides))
 
 
+def _ignore_sigint() -> None:
+    """Pool worker initializer: Ctrl-C is handled by the main process, which stops them."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _stop_workers(pool) -> None:
+    """Terminate a pool's worker processes at once (a stopped sweep keeps what was written)."""
+    terminate = getattr(pool, "terminate_workers", None)  # Python >= 3.14
+    if terminate is not None:
+        terminate()
+        return
+    for process in list((getattr(pool, "_processes", None) or {}).values()):
+        try:
+            process.terminate()
+        except Exception:  # pragma: no cover - already gone
+            pass
+
+
 def _run_pool(todo, scenario_path, emit, workers):
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -725,8 +746,8 @@ def _run_pool(todo, scenario_path, emit, workers):
     methods = multiprocessing.get_all_start_methods()
     # A fresh interpreter per worker: never fork a process that may hold threads.
     context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context)
-    wait = True
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
+                               initializer=_ignore_sigint)
     try:
         futures = {pool.submit(run_point, scenario_path, p.overrides): p for p in todo}
         for future in as_completed(futures):
@@ -736,15 +757,14 @@ def _run_pool(todo, scenario_path, emit, workers):
                 raise RuntimeError(f"point {futures[future].id} could not be run: "
                                    f"{type(err).__name__}: {err}") from err
             emit(record)
-    except BaseException as err:
-        wait = not isinstance(err, KeyboardInterrupt)
+    except BaseException:
+        _stop_workers(pool)
         raise
     finally:
-        pool.shutdown(wait=wait, cancel_futures=True)
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
-def _run_dask(todo, scenario_path, emit, address):
-    distributed, client = _dask_client(address)
+def _run_dask(todo, scenario_path, emit, distributed, client):
     futures = []
     try:
         futures = [client.submit(run_point, scenario_path, p.overrides, pure=False) for p in todo]
@@ -818,16 +838,16 @@ def run_sweep(spec_path, *, workers: int | None = None, scheduler: str | None = 
         _repair_tail(results_path)
         done = {r["id"]: r for r in read_results(results_path, spec)}
     todo = [p for p in spec.points if p.id not in done]
-    if todo and scheduler is not None:
-        try:
-            import distributed  # noqa: F401  (fail before anything runs)
-        except ImportError:
-            raise SweepError("--scheduler", None, "running on a Dask cluster needs "
-                             f"dask.distributed, which is not installed: {CLUSTER_HINT}") from None
     records = dict(done)
     if todo:
+        dask = _dask_client(scheduler) if scheduler is not None else None  # fail before running
+        try:
+            writer = _ResultsWriter(results_path, resume=results_path.exists())
+        except BaseException:
+            if dask is not None:
+                dask[1].close()
+            raise
         bar = _Progress(len(spec.points), len(done), progress)
-        writer = _ResultsWriter(results_path, resume=results_path.exists())
 
         def emit(record: dict) -> None:
             writer.write(record)
@@ -838,8 +858,8 @@ def run_sweep(spec_path, *, workers: int | None = None, scheduler: str | None = 
 
         scenario_path = str(spec.scenario_path)
         try:
-            if scheduler is not None:
-                _run_dask(todo, scenario_path, emit, scheduler)
+            if dask is not None:
+                _run_dask(todo, scenario_path, emit, *dask)
             else:
                 n = min(workers or os.cpu_count() or 1, len(todo))
                 if n == 1:
