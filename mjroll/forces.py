@@ -62,6 +62,7 @@ import yaml
 
 from mjroll import units
 from mjroll._jit import njit
+from mjroll.frames import rotation_entries
 from mjroll.aero import (
     DL_DEPTH, DL_OUT_FORCE, DL_OUT_SIZE, FUS_OUT_SIZE, SF_OUT_ALPHA, SF_OUT_CL, SF_OUT_SIZE,
     WK_OUT_SIZE, WK_OUT_VZ, DownloadParams, FuselageParams, StabilatorScheduleParams,
@@ -372,19 +373,7 @@ def flight_wrench(qpos, qvel, rq, rv, wind, st, ctl, geo, p_main, p_tail, p_fus,
     the force and moment (body axes, about the CG) to ``force_acc`` and ``moment_acc``.
     ``st[ST_RHO]`` and the rotor speeds are left as the caller set them.
     """
-    w = qpos[rq + 3]
-    x = qpos[rq + 4]
-    y = qpos[rq + 5]
-    z = qpos[rq + 6]
-    r00 = 1.0 - 2.0 * (y * y + z * z)
-    r01 = 2.0 * (x * y - w * z)
-    r02 = 2.0 * (x * z + w * y)
-    r10 = 2.0 * (x * y + w * z)
-    r11 = 1.0 - 2.0 * (x * x + z * z)
-    r12 = 2.0 * (y * z - w * x)
-    r20 = 2.0 * (x * z - w * y)
-    r21 = 2.0 * (y * z + w * x)
-    r22 = 1.0 - 2.0 * (x * x + y * y)
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(qpos, rq + 3)
     vx = qvel[rv] - wind[0]
     vy = qvel[rv + 1] - wind[1]
     vz = qvel[rv + 2] - wind[2]

@@ -23,6 +23,8 @@ import math
 
 import numpy as np
 
+from mjroll._jit import njit
+
 
 def quat_to_matrix(q) -> np.ndarray:
     """Rotation matrix R (body -> world) of a unit quaternion (w, x, y, z) [-]."""
@@ -34,6 +36,22 @@ def quat_to_matrix(q) -> np.ndarray:
             [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
         ]
     )
+
+
+@njit(cache=True)
+def rotation_entries(q, i):
+    """The nine entries (row-major) of R (body -> world) of the unit quaternion q[i:i+4].
+
+    Scalar code for the compiled per-step kernels (no allocation); same formula as
+    :func:`quat_to_matrix`.
+    """
+    w = q[i]
+    x = q[i + 1]
+    y = q[i + 2]
+    z = q[i + 3]
+    return (1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y),
+            2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x),
+            2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y))
 
 
 def euler_from_quat(q) -> tuple[float, float, float]:

@@ -38,7 +38,7 @@ import mujoco
 import numpy as np
 
 from mjroll._jit import njit
-from mjroll.frames import euler_from_quat, quat_to_matrix
+from mjroll.frames import euler_from_quat, quat_to_matrix, rotation_entries
 
 WHEELS = ("left", "right", "tail")
 """Wheel names, in the order of every per-wheel array returned by :class:`Vehicle`."""
@@ -122,19 +122,7 @@ def _pre_step(qpos, rq, force_acc, moment_acc, xfrc, sensordata, qvel, qfrc, sit
               wheel_dof, touch_adr, wheel_radius, wheel_site, mu, eps):
     """Flush the body-frame wrench to ``xfrc`` (world, R(q) from qpos) and set the rolling
     resistance axle torques (see :meth:`Vehicle.step`); scalar code, no allocation."""
-    w = qpos[rq + 3]
-    x = qpos[rq + 4]
-    y = qpos[rq + 5]
-    z = qpos[rq + 6]
-    r00 = 1 - 2 * (y * y + z * z)
-    r01 = 2 * (x * y - w * z)
-    r02 = 2 * (x * z + w * y)
-    r10 = 2 * (x * y + w * z)
-    r11 = 1 - 2 * (x * x + z * z)
-    r12 = 2 * (y * z - w * x)
-    r20 = 2 * (x * z - w * y)
-    r21 = 2 * (y * z + w * x)
-    r22 = 1 - 2 * (x * x + y * y)
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(qpos, rq + 3)
     fx, fy, fz = force_acc[0], force_acc[1], force_acc[2]
     mx, my, mz = moment_acc[0], moment_acc[1], moment_acc[2]
     xfrc[0] = r00 * fx + r01 * fy + r02 * fz
@@ -515,55 +503,13 @@ class Vehicle:
         """Add a world-frame force [N] at the CG (e.g. a tow-bar pull along the runway)."""
         self._force_body += self.rotation().T @ np.asarray(force_world, dtype=float)
 
-    def _flush_wrench(self) -> None:
-        # Rotate the body-frame sums with R(q) from qpos, in scalars (no temporaries).
-        d = self.data
-        q = self._root_qpos
-        w, x, y, z = d.qpos[q + 3], d.qpos[q + 4], d.qpos[q + 5], d.qpos[q + 6]
-        r00 = 1 - 2 * (y * y + z * z)
-        r01 = 2 * (x * y - w * z)
-        r02 = 2 * (x * z + w * y)
-        r10 = 2 * (x * y + w * z)
-        r11 = 1 - 2 * (x * x + z * z)
-        r12 = 2 * (y * z - w * x)
-        r20 = 2 * (x * z - w * y)
-        r21 = 2 * (y * z + w * x)
-        r22 = 1 - 2 * (x * x + y * y)
-        fb, mb = self._force_body, self._moment_body
-        fx, fy, fz = fb[0], fb[1], fb[2]
-        mx, my, mz = mb[0], mb[1], mb[2]
-        xfrc = d.xfrc_applied[self.fuselage_id]
-        xfrc[0] = r00 * fx + r01 * fy + r02 * fz
-        xfrc[1] = r10 * fx + r11 * fy + r12 * fz
-        xfrc[2] = r20 * fx + r21 * fy + r22 * fz
-        xfrc[3] = r00 * mx + r01 * my + r02 * mz
-        xfrc[4] = r10 * mx + r11 * my + r12 * mz
-        xfrc[5] = r20 * mx + r21 * my + r22 * mz
-        fb.fill(0.0)
-        mb.fill(0.0)
-
-    def _apply_rolling_resistance(self) -> None:
-        d = self.data
-        sensordata, qvel, qfrc, site_xpos = d.sensordata, d.qvel, d.qfrc_applied, d.site_xpos
-        mu = self.gear.rolling_friction
-        for dof, adr, radius, site in self._rolling_table:
-            load = sensordata[adr]
-            if load <= 0.0:
-                qfrc[dof] = 0.0
-                continue
-            rho = 0.5 * (site_xpos[site, 2] + radius)
-            if rho > radius:
-                rho = radius
-            qfrc[dof] = -mu * load * rho * math.tanh(qvel[dof] * rho / ROLLING_SPEED_EPS)
-
     # ------------------------------------------------------------------ stepping
     def step(self) -> None:
         """Apply the accumulated wrench and rolling resistance, advance one time step, and
         raise :class:`SimulationError` on a MuJoCo warning or a non-finite state.
 
-        The wrench flush and the rolling resistance are the same computations as
-        :meth:`_flush_wrench` and :meth:`_apply_rolling_resistance` (kept as the readable
-        reference), done by one compiled kernel; so is the check after the step."""
+        The wrench flush (body -> world with R(q) from qpos) and the rolling resistance are
+        one compiled kernel, :func:`_pre_step`; the check after the step is another."""
         _pre_step(*self._pre_args)
         mujoco.mj_step(self.model, self.data)
         code, total = _post_step(self._warning_view, self._warning_total, *self._post_args)

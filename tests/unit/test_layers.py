@@ -17,7 +17,7 @@ LAYERS = {
     "vehicle": 5,
     "sim": 6, "flight": 6, "trim": 6, "phases": 6, "metrics": 6,
 
-    "optimize": 8, "sweep": 8, "render": 8, "plots": 8, "cli": 8, "__main__": 8,
+    "optimize": 8, "sweep": 8, "render": 8, "plots": 8, "figures": 8, "cli": 8, "__main__": 8,
 }
 MUJOCO_FROM_LAYER = 5
 
