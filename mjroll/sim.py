@@ -602,7 +602,7 @@ def run(scenario, progress=None) -> RunResult:
     t0 = vehicle.time
     x0 = float(vehicle.data.qpos[0])
     recorder.record(vehicle, 0.0, procedure.phase, 0.0, flight)
-    peak = np.zeros(3)
+    vehicle.peak_tire_loads[:] = 0.0  # the settling phase does not count
     next_progress = 1.0
     i = 0
     if outcome == "success":
@@ -617,8 +617,6 @@ def run(scenario, progress=None) -> RunResult:
                 break
             t = vehicle.time - t0
             procedure.after_step(t)
-            loads = vehicle.data.sensordata[vehicle._touch_adr]
-            np.maximum(peak, loads, out=peak)
             if i % every == 0:
                 recorder.record(vehicle, t, procedure.phase, procedure.tow_force, flight)
             if vehicle.data.ncon > 3 and vehicle.airframe_ground_contact():
@@ -647,7 +645,7 @@ def run(scenario, progress=None) -> RunResult:
             outcome, reason = "diverged", str(err)
 
     history = recorder.arrays()
-    summary.update(_ground_summary(vehicle, history, peak))
+    summary.update(_ground_summary(vehicle, history, vehicle.peak_tire_loads))
     summary.update(procedure.summary(history))
     override = summary.pop("outcome_override", None)
     if override is not None and outcome == "success":

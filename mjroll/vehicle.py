@@ -148,8 +148,13 @@ def _pre_step(qpos, rq, force_acc, moment_acc, xfrc, sensordata, qvel, qfrc, sit
 
 
 @njit(cache=True)
-def _post_step(warning_number, total, qpos, rq, qvel, rv):
-    """(code, new warning total): code 0 fine, 1 a new MuJoCo warning, 2 non-finite state."""
+def _post_step(warning_number, total, qpos, rq, qvel, rv, sensordata, touch_adr, peak):
+    """(code, new warning total): code 0 fine, 1 a new MuJoCo warning, 2 non-finite state.
+    Also raises ``peak`` to the tyre loads of this step."""
+    for k in range(touch_adr.shape[0]):
+        load = sensordata[touch_adr[k]]
+        if load > peak[k]:
+            peak[k] = load
     t = 0
     for i in range(warning_number.shape[0]):
         t += warning_number[i]
@@ -262,7 +267,9 @@ class Vehicle:
             self._wheel_radius.astype(np.float64), self._wheel_site.astype(np.int64),
             float(self.gear.rolling_friction), float(ROLLING_SPEED_EPS),
         )
-        self._post_args = (d.qpos, self._root_qpos, d.qvel, self._root_dof)
+        self.peak_tire_loads = np.zeros(3)
+        self._post_args = (d.qpos, self._root_qpos, d.qvel, self._root_dof, d.sensordata,
+                           self._touch_adr.astype(np.int64), self.peak_tire_loads)
         self.reset()
 
     # ------------------------------------------------------------------ set-up
@@ -308,6 +315,8 @@ class Vehicle:
             self.data.qpos[q + 3 : q + 7] = (c, 0.0, 0.0, s)
         self._force_body[:] = 0.0
         self._moment_body[:] = 0.0
+        if hasattr(self, "peak_tire_loads"):
+            self.peak_tire_loads[:] = 0.0
         self.data.xfrc_applied[:] = 0.0
         self.data.qfrc_applied[:] = 0.0
         mujoco.mj_forward(self.model, self.data)
