@@ -357,6 +357,9 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.register(sub)  # mjroll sweep SPEC.yaml -> sweep.command
     from mjroll import render  # sets MUJOCO_GL=egl before mujoco loads
     render.register(sub)  # mjroll render [SCENARIO] --out FILE.mp4 -> render.command
+    from mjroll import figures, optimize
+    optimize.register(sub)  # mjroll optimize [SCENARIO] --liftoff-speeds-kt A:B:S -> optimize.command
+    figures.register(sub)  # mjroll figures --out DIR -> figures.command
     return parser
 
 

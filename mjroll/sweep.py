@@ -884,18 +884,7 @@ def run_sweep(spec_path, *, workers: int | None = None, scheduler: str | None = 
 
 
 def register(subparsers) -> argparse.ArgumentParser:
-    """Add the ``sweep`` sub-command to an argparse ``add_subparsers()`` object.
-
-    Parameters
-    ----------
-    subparsers : argparse._SubParsersAction
-        From ``parser.add_subparsers()``.
-
-    Returns
-    -------
-    argparse.ArgumentParser
-        The new sub-parser (its ``func`` default is :func:`command`).
-    """
+    """Add ``mjroll sweep`` to ``parser.add_subparsers()``; returns its sub-parser."""
     p = subparsers.add_parser(
         "sweep", help="run a scenario over a grid of overrides (results as JSON lines)",
         description="Run a sweep spec (scenario + grid of overrides) on all cores or a Dask "
