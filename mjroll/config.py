@@ -318,6 +318,10 @@ SCHEMA: tuple[KeySpec, ...] = (
        "(imported when the simulation starts, not here).", default="none"),
     _K("pilot", "gain_scale", "number", "Global scale on all pilot gains.",
        low=0.5, high=2.0, default=1.0),
+    _K("pilot", "update_rate", "number",
+       "Rate at which the pilot updates the controls (held between updates); the physics "
+       "steps at simulation.timestep, the pilot every round(1/(rate*timestep)) steps.",
+       dimension="frequency", unit="hz", low=10, high=1000, default=125),
     _K("pilot", "gains_file", "path",
        "Gains YAML for the pilot, relative to the scenario file; must exist.",
        default=None, nullable=True, null_meaning="the controller's own gains"),
@@ -477,6 +481,7 @@ class PilotConfig:
 
     controller: str = "none"          # "none" or "module.path:ClassName"
     gain_scale: float = 1.0           # [-] global scale on all pilot gains
+    update_rate: float = 125.0        # [Hz] pilot update rate (controls held in between)
     gains_file: str | None = None     # absolute path of a gains YAML, or None
 
 

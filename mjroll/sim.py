@@ -426,8 +426,10 @@ class Takeoff(Procedure):
                 f"{proc.kind!r} needs a pilot; allowed: a 'module.path:ClassName' such as "
                 f"controllers.paper_pilot:PaperPilot")
         cls = load_controller(pilot_cfg.controller, scenario.source)
+        self.pilot_every = max(1, int(round(1.0 / (pilot_cfg.update_rate * vehicle.timestep))))
+        self._step_count = 0
         try:
-            self.pilot = cls(dt=vehicle.timestep, gain_scale=pilot_cfg.gain_scale,
+            self.pilot = cls(dt=self.pilot_every * vehicle.timestep, gain_scale=pilot_cfg.gain_scale,
                              gains_file=pilot_cfg.gains_file)
         except (ValueError, TypeError, OSError) as exc:
             raise NotAvailableError(f"{scenario.source}: pilot.controller = "
@@ -460,7 +462,10 @@ class Takeoff(Procedure):
         self.pilot.reset(self.observation, self.command, c)
 
     def before_step(self, t):
-        self.pilot.step(self.observation, self.command, self.flight.controls)
+        # the pilot acts every pilot_every physics steps and holds the controls in between
+        if self._step_count % self.pilot_every == 0:
+            self.pilot.step(self.observation, self.command, self.flight.controls)
+        self._step_count += 1
 
     def after_step(self, t):
         obs = self.observation
