@@ -114,8 +114,8 @@ def test_fig9_shortest_cto_distance(fig9):
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "mjroll: the shortest ok point below TOSS is at 50 kt with the CDP at 50.3 ft "
-    "(3560 ft); 35 kt (CDP 127.5 ft, 3548 ft) and 38 kt (CDP 108.2 ft, 3586 ft) are "
+    "mjroll: the shortest ok point below TOSS is at 50 kt with the CDP at 50.2 ft "
+    "(3559 ft); 35 kt (CDP 128.0 ft, 3551 ft) and 38 kt (CDP 108.2 ft, 3586 ft) are "
     "inconclusive (two wheel-height minima within 3 ft) vs paper 38 kt, CDP 130 ft"))
 def test_fig9_minimum_below_toss_near_38kt(fig9):
     low = next(o for o in fig9["optimum"] if o["regime"] == "below_toss")
@@ -124,8 +124,8 @@ def test_fig9_minimum_below_toss_near_38kt(fig9):
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "mjroll: at the TOSS (61 kt, CDP 35 ft) the CTO distance is 4071 ft, 14 % longer than "
-    "the best below TOSS (3560 ft at 50 kt) vs paper two minima of 3500 ft within 5 %"))
+    "mjroll: at the TOSS (61 kt, CDP 35 ft) the CTO distance is 4072 ft, 14 % longer than "
+    "the best below TOSS (3559 ft at 50 kt) vs paper two minima of 3500 ft within 5 %"))
 def test_fig9_minimum_at_toss_close_to_the_one_below(fig9):
     toss = fig9["toss"]
     at = _point(fig9, 61.0)
