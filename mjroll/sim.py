@@ -1,9 +1,13 @@
 """The fixed-step simulation loop, its result object and the result writers.
 
-``run(scenario)`` builds the :class:`~mjroll.vehicle.Vehicle`, lets it settle on its gear
-(``simulation.settle_time``, clock not running), then steps a *procedure* (what is done to
-the aircraft: parked, towed, and, once the force models and pilot exist, flown) until a stop
-condition, recording a history at ``outputs.history_rate``. Every run ends with an
+``run(scenario)`` builds the :class:`~mjroll.vehicle.Vehicle` (and, for the procedures that
+fly, the :class:`~mjroll.flight.Flight`: rotors, airframe, engines, rotor speed), lets it
+settle on its gear (``simulation.settle_time``, clock not running) or starts it airborne in a
+trim, then steps a *procedure* (``parked``, ``tow``, ``fixed_controls``, or a takeoff flown by
+a pilot plug-in through the phase logic of :mod:`mjroll.phases`) until a stop condition,
+recording a history at ``outputs.history_rate``. Each step: the procedure (pilot) sets the
+controls, the flight model queues its wrench and steps the engines, MuJoCo steps, the
+procedure reads the new state. Every run ends with an
 ``outcome`` (``success`` or a named failure) and a ``reason``; a diverging simulation is an
 outcome, never an exception.
 
@@ -562,8 +566,7 @@ def run(scenario, progress=None) -> RunResult:
     kind = scenario.procedure.kind
     if kind not in PROCEDURES:
         raise NotAvailableError(
-            f"{scenario.source}: procedure.kind = {kind!r}: not available in this version "
-            f"(the rotor, airframe and pilot models are not built yet); available: "
+            f"{scenario.source}: procedure.kind = {kind!r}: not available; available: "
             f"{', '.join(PROCEDURES)}"
         )
     wall0 = _time.perf_counter()
