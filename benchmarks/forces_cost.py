@@ -145,7 +145,7 @@ def main() -> None:
     width = max(len(r[0]) for r in rows)
     for name, us in rows:
         print(f"  {name:<{width}}  {us:8.2f} us")
-    print(f"  budget for the whole step: 30 us")
+    print("  budget for the whole step: 30 us")
 
 
 if __name__ == "__main__":

@@ -64,7 +64,7 @@ from mjroll import units
 from mjroll._jit import njit
 from mjroll.frames import rotation_entries
 from mjroll.aero import (
-    DL_DEPTH, DL_OUT_FORCE, DL_OUT_SIZE, FUS_OUT_SIZE, SF_OUT_ALPHA, SF_OUT_CL, SF_OUT_SIZE,
+    DL_DEPTH, DL_OUT_FORCE, DL_OUT_SIZE, FUS_OUT_SIZE, SF_OUT_ALPHA, SF_OUT_SIZE,
     WK_OUT_SIZE, WK_OUT_VZ, DownloadParams, FuselageParams, StabilatorScheduleParams,
     SurfaceParams, WakeParams, download_force, fuselage_force, stabilator_incidence,
     surface_force, wake_velocity,
@@ -359,7 +359,6 @@ def vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing, p_stab, p_
     out[OUT_TR_FIN_WAKE] = fin_wake
     out[OUT_HUB_HEIGHT] = hub_h
     out[OUT_AIRSPEED] = airspeed
-    _ = SF_OUT_CL  # (kept for callers that read surface coefficients from the scratch)
 
 
 @njit(cache=True)

@@ -39,7 +39,7 @@ from mjroll import units
 from mjroll.atmosphere import atmosphere
 from mjroll.engine import Engine, power_to_torque_pct
 from mjroll.forces import (
-    CT_COLLECTIVE, CT_LATERAL, CT_LONGITUDINAL, CT_PEDAL, OUT_AIRSPEED, OUT_FORCE, OUT_MAIN_POWER,
+    CT_COLLECTIVE, CT_LATERAL, CT_LONGITUDINAL, CT_PEDAL, OUT_FORCE, OUT_MAIN_POWER,
     OUT_MOMENT, OUT_TAIL_POWER, ST_OMEGA_MAIN, ST_OMEGA_TAIL, ST_P, ST_Q, ST_R, ST_R20, ST_R21,
     ST_R22, ST_RHO, ST_U, ST_V, ST_W, ST_Z, AircraftData, ForceModel, load_aircraft_data,
 )
