@@ -410,15 +410,31 @@ class Takeoff(Procedure):
         proc = scenario.procedure
         self.kind = proc.kind
         toss, v_y = proc.toss, None
+        self.abort = None
         if toss is None or proc.liftoff_speed >= toss:
-            speeds = self._derived_speeds()
-            toss = toss if toss is not None else speeds["toss"]
-            v_y = speeds["v_y"]
+            try:
+                speeds = self._derived_speeds()
+            except RuntimeError as exc:  # a trim the derived speeds need did not converge
+                speeds = {"toss": math.nan, "v_y": math.nan}
+                why = str(exc)
+            else:
+                why = ("no airspeed gives 100 ft/min on the one-engine contingency torque "
+                       f"({flight.engine.rating_torque_pct('oei_contingency'):.1f} %)")
+            if toss is None:
+                toss = speeds["toss"]
+                if not math.isfinite(toss):
+                    if proc.kind == "continued_takeoff":
+                        self.abort = ("no_toss", f"no takeoff safety speed at "
+                                      f"{vehicle.gross_mass / units.LB:.0f} lb, "
+                                      f"{scenario.environment.pressure_altitude / units.FT:.0f} ft, "
+                                      f"{scenario.environment.temperature - units.ZERO_CELSIUS:.0f} degC: {why}")
+                    toss = math.inf  # all engines: the gains rise from liftoff, no OEI phase
+            v_y = speeds["v_y"] if math.isfinite(speeds["v_y"]) else None
         self.plan = TakeoffPlan(
             kind=proc.kind, ground_roll_torque=proc.ground_roll_torque,
             takeoff_torque=proc.takeoff_torque, oei_torque=proc.oei_torque,
             liftoff_speed=proc.liftoff_speed, toss=toss,
-            v_y=v_y if v_y is not None else toss, cdp_height=proc.cdp_height,
+            v_y=v_y if v_y is not None else max(toss, proc.liftoff_speed), cdp_height=proc.cdp_height,
             end_height=proc.end_height)
         self.observation = Observation()
         self.command = Command()
@@ -438,7 +454,6 @@ class Takeoff(Procedure):
         except (ValueError, TypeError, OSError) as exc:
             raise NotAvailableError(f"{scenario.source}: pilot.controller = "
                                     f"{pilot_cfg.controller!r}: {exc}") from None
-        self.abort = None
         self.x0 = self.y0 = 0.0
         self.min_rotor_speed = flight.data.drive.min_rotor_speed_pct * 0.01
         self.over_command_time = 0.0

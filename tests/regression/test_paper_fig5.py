@@ -108,3 +108,11 @@ def test_envelope_never_diverges(liftoff_kt, cdp_ft):
     r = _run(f"procedure.liftoff_speed_kt={liftoff_kt}", f"procedure.cdp_height_ft={cdp_ft}")
     assert r.outcome != "diverged", r.summary["reason"]
     assert all(math.isfinite(v) for v in r.history["x"])
+
+
+def test_no_takeoff_safety_speed_is_a_stated_outcome():
+    """At 23,000 lb no airspeed gives 100 ft/min on one engine (61 %): the continued takeoff
+    cannot be flown, and the run says so instead of flying with an undefined TOSS."""
+    r = _run("vehicle.gross_weight_lb=23000", "procedure.toss_kt=null")
+    assert r.outcome == "no_toss", r.summary["reason"]
+    assert "100 ft/min" in r.summary["reason"] and "23000 lb" in r.summary["reason"]
