@@ -201,11 +201,16 @@ def cmd_speeds(args) -> int:
 
     trimmer = _trimmer(args)
     d = trimmer.derived_speeds(power_curve_speeds=np.arange(0.0, 121.0, 5.0) * units.KT)
+    def kt(value):  # None where the speed does not exist (e.g. no TOSS at this weight)
+        import math
+
+        return value / units.KT if math.isfinite(value) else None
+
     out = {
-        "v_min_kt": d["v_min"] / units.KT,
-        "toss_kt": d["toss"] / units.KT,
-        "v_y_kt": d["v_y"] / units.KT,
-        "minimum_power_speed_kt": d["minimum_power_speed"] / units.KT,
+        "v_min_kt": kt(d["v_min"]),
+        "toss_kt": kt(d["toss"]),
+        "v_y_kt": kt(d["v_y"]),
+        "minimum_power_speed_kt": kt(d["minimum_power_speed"]),
         "oei_torque_pct": d["oei_torque_pct"],
         "hover_oge_torque_pct": d["power_curve"][0].torque_pct,
         "power_curve": [{"speed_kt": r.airspeed / units.KT,
