@@ -168,7 +168,7 @@ engine:
   accessory_power_shp: {value: 35.0, grade: E, source: "[DOSSIER] s8", why: "dossier hover-power arithmetic uses +35 hp accessories; no AH-64 figure seen"}
   transmission_efficiency: {value: 0.97, grade: E, source: "estimate", why: "main, intermediate and TR gearboxes"}
   lapse_temperature_exponent: {value: 0.5, grade: E, source: "estimate", why: "P_avail = P_SL delta theta^-m; m = 0.5 is the corrected-flow form; TM 1-1520-238-10 ch.7 charts not digitised"}
-  over_torque_tolerance_pct: {value: 2.0, grade: E, source: "estimate", why: "torque overshoot above the available torque tolerated before an over-torque is counted (transient torque limits exist on twin-engine transmissions; AH-64A values not found)"}
+  over_torque_tolerance_pct: {value: 0.1, grade: E, source: "numerical", why: "margin by which a commanded torque may exceed the available torque before it counts as over-torque (rounding, not a physical allowance)"}
 
 drive:
   rotor_inertia_kg_m2: {value: 4745.0, grade: E, source: "[DOSSIER] s2 and s11 gap 9 (4 I_b + hub ~ 3,500 slug ft^2; RTD_AH64.xml gives 3556 kg m^2, C)", why: "polar inertia of the main rotor and drive referred to the main-rotor shaft; the dossier's recommendation"}
