@@ -50,10 +50,14 @@ class TakeoffPlan:
     v_y: float                 # [m/s] best-rate-of-climb speed (V_CDP >= TOSS case)
     cdp_height: float | None   # [m] wheel height of the decision point (CTO only)
     end_height: float          # [m] 35 ft (CTO) or 50 ft (AEO)
-    gain_rise: float = 1.5     # gain factor at the CDP when V_LO < TOSS (1 at liftoff)
-    gain_fall: float = 0.6     # gain factor at the CDP when V_LO >= TOSS
-    hold_after_end: float = 10.0  # [s]
-    liftoff_height: float = 1.0 * units.FT
+    # Gain factors at the CDP (1 at liftoff, linear in wheel height between): [PAPER] IV gives
+    # the directions (rising below TOSS, falling at or above) but no values; these are mjroll
+    # estimates, chosen with the rest of the pilot's gains on paper_fig5 and the envelope runs.
+    gain_rise: float = 1.5     # V_LO < TOSS
+    gain_fall: float = 0.6     # V_LO >= TOSS
+    hold_after_end: float = 10.0  # [s] run on after the end point (mjroll choice: long enough to
+    #                               average the final climb over 2 s once the pilot has settled)
+    liftoff_height: float = 1.0 * units.FT  # [PAPER] nomenclature: X_LO at a 1-ft wheel height
 
 
 class TakeoffPhases:

@@ -392,7 +392,9 @@ the data file's tolerance) before a takeoff ends with the outcome ``over_torque`
 consequence, rotor droop, ends a run as ``low_rotor_speed``."""
 
 ATTITUDE_LIMITS = (35.0 * units.DEG, 45.0 * units.DEG)
-"""[rad] |pitch| and |roll| beyond which a takeoff ends with the outcome ``attitude_limit``."""
+"""[rad] |pitch| and |roll| beyond which a takeoff ends with the outcome ``attitude_limit``
+(estimate, mjroll's envelope: several times the largest attitudes of a normal takeoff,
+-14/+7 deg pitch and 5 deg roll in paper_fig5; no AH-64A limit is in the public data seen)."""
 
 
 class Takeoff(Procedure):
@@ -402,7 +404,11 @@ class Takeoff(Procedure):
 
     kind = "takeoff"
     needs_flight = True
-    INITIAL_COLLECTIVE = 2.0 * units.DEG   # flat pitch at brake release
+    # Controls at brake release, before the pilot raises the collective (estimates: flat pitch
+    # near the lower stop of the 1-19 deg collective range, [DOSSIER] s2, C; a pedal near its
+    # low-torque value). The pilot's loops take over from the first step, so these only set
+    # where the collective and pedal start from.
+    INITIAL_COLLECTIVE = 2.0 * units.DEG
     INITIAL_PEDAL = 4.0 * units.DEG
 
     def __init__(self, scenario, vehicle, flight=None):

@@ -240,10 +240,6 @@ class Vehicle:
             unsprung_mass=numeric("unsprung_mass"),
         )
         self._wheel_radius = self.gear.tire_radius.copy()
-        self._rolling_table = tuple(
-            (int(self._wheel_dof[k]), int(self._touch_adr[k]), float(self._wheel_radius[k]), int(self._wheel_site[k]))
-            for k in range(3)
-        )
 
         self.design_gross_mass = float(m.body_subtreemass[self.fuselage_id])
         self._design_fuselage_mass = float(m.body_mass[self.fuselage_id])
