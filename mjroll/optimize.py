@@ -47,7 +47,10 @@ Liftoff speed
 :func:`optimize_liftoff_speed` runs :func:`optimal_cdp` for each speed on a process pool
 and picks the shortest ``ok`` CTO distance below TOSS and at/above TOSS ([PAPER] Fig. 9:
 two minima of about 3500 ft, at 38 kt with the CDP at 130 ft, and at the TOSS with the
-CDP at 35 ft).
+CDP at 35 ft). Above TOSS the distance grows with V_LO ([PAPER] Fig. 8), so the optimum of
+that branch is at TOSS itself: when the speeds span TOSS but miss it, TOSS is added to
+them (``include_toss``; ``toss_added`` in the result) rather than reporting the next grid
+speed above it as the optimum.
 
 Units: SI inside (m, m/s); the CLI prints and writes ft and kt (``*_ft``, ``*_kt``).
 """
@@ -93,6 +96,8 @@ MINIMA_NEAR = 3.0 * FT
 """[m] local minima within this of the lowest make the lowest point unidentifiable."""
 MONOTONE_NOISE = 1.0 * FT
 """[m] how much lower a higher CDP's path may go before the bracket counts as not monotone."""
+TOSS_MATCH = 0.01 * KT
+"""[m/s] a liftoff speed this close to TOSS counts as TOSS (no TOSS is added then)."""
 
 STATUSES = ("ok", "inconclusive", "failed")
 _HISTORY_KEYS = ("time", "x", "tas", "climb_rate", "wheel_height_left", "wheel_height_right",
@@ -587,7 +592,7 @@ def _pick_optimum(points, toss):
 
 
 def optimize_liftoff_speed(base_scenario, speeds, *, workers=None, progress=True,
-                           **cdp_kwargs) -> dict:
+                           include_toss=True, **cdp_kwargs) -> dict:
     """Optimal CDP and CTO distance for each liftoff speed, and the optimal liftoff speed(s).
 
     Parameters
@@ -600,6 +605,9 @@ def optimize_liftoff_speed(base_scenario, speeds, *, workers=None, progress=True
         Processes of the pool (default: all cores); 1 runs in this process.
     progress : bool
         Print a progress line per finished speed on stderr.
+    include_toss : bool
+        Add TOSS to the speeds when they span it (lowest < TOSS < highest) but do not hold
+        it (within 0.01 kt): the optimum at or above TOSS is at TOSS (module docstring).
     **cdp_kwargs
         Passed to :func:`optimal_cdp` (``lo``, ``hi``, ``tol``, ``neighbour``, ...).
 
@@ -611,7 +619,8 @@ def optimize_liftoff_speed(base_scenario, speeds, *, workers=None, progress=True
         ``neighbours_longer``, ``cto_spread_fraction``, ``notes``, ``n_runs``), ``optimum``
         (the best ``ok`` point below TOSS and the best at/above TOSS, each with ``overall``
         True for the shorter), ``details`` (the full :func:`optimal_cdp` results), ``toss``
-        [m/s] and ``wall_time`` [s].
+        [m/s], ``toss_added`` (bool: TOSS was not among the speeds and was added) and
+        ``wall_time`` [s].
     """
     speeds = sorted(float(v) for v in speeds)
     if not speeds:
@@ -623,6 +632,10 @@ def optimize_liftoff_speed(base_scenario, speeds, *, workers=None, progress=True
     toss = cdp_kwargs.pop("toss", None)
     if toss is None:
         toss = scenario_toss(base_scenario, speeds[0])
+    toss_added = (include_toss and speeds[0] < toss < speeds[-1]
+                  and all(abs(v - toss) > TOSS_MATCH for v in speeds))
+    if toss_added:
+        speeds = sorted(speeds + [float(toss)])
     if not isinstance(base_scenario, (str, os.PathLike)):
         job_base = base_scenario
     else:
@@ -640,7 +653,7 @@ def optimize_liftoff_speed(base_scenario, speeds, *, workers=None, progress=True
             "cto_spread_fraction", "notes", "n_runs")
     points = [{k: d.get(k) for k in keys} for d in details]
     return {"points": points, "optimum": _pick_optimum(points, toss), "details": details,
-            "toss": toss, "wall_time": time.perf_counter() - t0}
+            "toss": toss, "toss_added": toss_added, "wall_time": time.perf_counter() - t0}
 
 
 # --------------------------------------------------------------------------------------------
@@ -665,7 +678,8 @@ def points_for_output(result: dict) -> dict:
         ``points``: ``[{liftoff_speed_kt, optimal_cdp_height_ft, cto_distance_ft, status,
         regime, min_wheel_height_ft, neighbours_longer, cto_spread_pct, notes}]``;
         ``optimum``: ``[{liftoff_speed_kt, optimal_cdp_height_ft, cto_distance_ft, status,
-        regime, overall}]``; ``toss_kt``; ``wall_time_s``.
+        regime, overall}]``; ``toss_kt``; ``toss_added`` (TOSS was added to the speeds
+        asked for); ``wall_time_s``.
     """
     points = []
     for p in result["points"]:
@@ -686,6 +700,7 @@ def points_for_output(result: dict) -> dict:
                 "cto_distance_ft": _ft(o["cto_distance"]), "status": o["status"],
                 "regime": o["regime"], "overall": o["overall"]} for o in result["optimum"]]
     return {"points": points, "optimum": optimum, "toss_kt": _kt(result.get("toss")),
+            "toss_added": bool(result.get("toss_added")),
             "wall_time_s": result.get("wall_time")}
 
 
@@ -731,6 +746,8 @@ def register(subparsers) -> argparse.ArgumentParser:
                    help="liftoff speeds [kt], STOP included, e.g. 30:75:5")
     p.add_argument("--workers", type=int, metavar="N",
                    help="worker processes (default: all cores; 1 runs in-process)")
+    p.add_argument("--grid-only", action="store_true",
+                   help="fly only the speeds given: do not add TOSS when they span it")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(func=command)
@@ -753,7 +770,8 @@ def command(args) -> int:
         speeds = parse_speed_range(args.liftoff_speeds_kt)
         base = _scenario_path(args.scenario or "paper_fig5")
         result = optimize_liftoff_speed(base, speeds, workers=args.workers,
-                                        progress=not (args.quiet or args.json))
+                                        progress=not (args.quiet or args.json),
+                                        include_toss=not args.grid_only)
     except (OptimizeError, config.ScenarioError) as err:
         if debug:
             raise
@@ -764,7 +782,9 @@ def command(args) -> int:
         json.dump(out, sys.stdout)
         sys.stdout.write("\n")
         return 0
-    print(f"mjroll optimize: {base} (TOSS {out['toss_kt']:.1f} kt)")
+    added = ("; added to the speeds: the optimum at or above TOSS is at TOSS"
+             if out["toss_added"] else "")
+    print(f"mjroll optimize: {base} (TOSS {out['toss_kt']:.1f} kt{added})")
     print(f"  {'V_LO [kt]':>9}  {'CDP [ft]':>8}  {'CTO [ft]':>8}  status")
     for p in out["points"]:
         cdp = "-" if p["optimal_cdp_height_ft"] is None else f"{p['optimal_cdp_height_ft']:.1f}"

@@ -188,22 +188,52 @@ def _mjroll(*args):
                           text=True, timeout=600)
 
 
-def test_cli_optimize_json_two_speeds():
+def test_cli_optimize_json_two_speeds_and_the_toss_between():
     proc = _mjroll("optimize", "--liftoff-speeds-kt", "60:65:5", "--workers", str(WORKERS),
                    "--json")
     assert proc.returncode == 0, proc.stderr
     out = json.loads(proc.stdout)
-    assert set(out) >= {"points", "optimum"}
+    assert set(out) >= {"points", "optimum", "toss_added"}
     speeds = [p["liftoff_speed_kt"] for p in out["points"]]
-    assert speeds == pytest.approx([60.0, 65.0])
+    # 60:65:5 spans the TOSS of 61 kt without holding it: TOSS is flown too
+    assert out["toss_added"] is True
+    assert speeds == pytest.approx([60.0, out["toss_kt"], 65.0])
     for p in out["points"]:
         assert {"liftoff_speed_kt", "optimal_cdp_height_ft", "cto_distance_ft",
                 "status"} <= set(p)
         assert p["status"] in optimize.STATUSES
-    p65 = out["points"][1]
-    assert p65["optimal_cdp_height_ft"] == pytest.approx(35.0)
-    assert p65["cto_distance_ft"] > 1000
+    p_toss, p65 = out["points"][1], out["points"][2]
+    for p in (p_toss, p65):
+        assert p["regime"] == "at_or_above_toss"
+        assert p["optimal_cdp_height_ft"] == pytest.approx(35.0)
+    assert p65["cto_distance_ft"] > p_toss["cto_distance_ft"] > 1000   # [PAPER] Fig. 8
+    high = next(o for o in out["optimum"] if o["regime"] == "at_or_above_toss")
+    assert high["liftoff_speed_kt"] == pytest.approx(out["toss_kt"])
     assert sum(o["overall"] for o in out["optimum"]) == 1
+
+
+@pytest.mark.parametrize("speeds_kt, include, flown_kt", [
+    ([50.0, 60.0, 70.0], True, [50.0, 60.0, 61.0, 70.0]),   # spans TOSS: added
+    ([50.0, 60.0, 70.0], False, [50.0, 60.0, 70.0]),        # --grid-only
+    ([55.0, 61.0, 65.0], True, [55.0, 61.0, 65.0]),         # already there
+    ([61.0, 65.0], True, [61.0, 65.0]),                     # TOSS is an end
+    ([40.0, 50.0], True, [40.0, 50.0]),                     # all below TOSS
+])
+def test_toss_added_only_when_the_speeds_span_it(monkeypatch, speeds_kt, include, flown_kt):
+    flown = []
+
+    def fake_map_jobs(func, jobs, workers=None, progress=None):
+        flown.extend(v / KT for _base, v, _kw in jobs)
+        return [{"liftoff_speed": v, "optimal_cdp_height": 35 * FT, "cto_distance": 1000.0,
+                 "status": "ok", "regime": "below_toss" if v < 61 * KT else "at_or_above_toss"}
+                for _base, v, _kw in jobs]
+
+    monkeypatch.setattr(optimize, "map_jobs", fake_map_jobs)
+    result = optimize.optimize_liftoff_speed(BASE, [v * KT for v in speeds_kt], workers=1,
+                                             progress=False, include_toss=include,
+                                             toss=61.0 * KT)
+    assert flown == pytest.approx(sorted(flown_kt))
+    assert result["toss_added"] is (sorted(flown_kt) != sorted(speeds_kt))
 
 
 @pytest.mark.parametrize("value", ["40:30:5", "a:b:c", "30:75", "30:75:0"])
