@@ -657,7 +657,7 @@ class DownloadParams:
     half_length : fore-aft half-length of the equivalent strip under the disc [m].
 
     Hover OGE download / thrust = k(0)^2 area drag_coefficient / (4 pi R^2) = 6.0 % with the
-    draft values (24.1 m^2, R = 7.315 m).
+    draft values (C_D area = 1.3 x 18.5 = 24.1 m^2, R = 7.315 m).
     """
 
     area: float = 18.5
