@@ -135,17 +135,13 @@ class EngineParams:
             raise ValueError("oei_30min_pct must not exceed oei_contingency_pct")
 
 
-# Packed arrays of the engine kernels (the compiled loop steps them without Python objects).
-# Parameters ep[...] (W, s, [-]): the lapsed limits are set by Engine.set_ambient.
-(EP_P100, EP_TRANS_LIMIT, EP_TOL, EP_AEO_ENGINE_LIMIT, EP_CONT_LIMIT, EP_OEI30_LIMIT,
- EP_EFFICIENCY, EP_ACCESSORY, EP_FAILURE_TC, EP_RISE_TC, EP_CONT_DURATION) = range(11)
-N_EP = 11
-# State es[...]: what Engine exposes as attributes.
-(ES_TIME, ES_FAILED_ENGINE, ES_TIME_SINCE_FAILURE, ES_FAILED_OUTPUT, ES_SURVIVOR_AVAILABLE,
- ES_ENGINE_SHARE, ES_CONTINGENCY_USED, ES_CONTINGENCY_EXPIRED, ES_POWER_REQUIRED,
- ES_POWER_AVAILABLE, ES_POWER_DELIVERED, ES_ROTOR_POWER_DELIVERED, ES_OVER_TORQUE,
- ES_OVER_TORQUE_TIME, ES_MAX_SHORTFALL_PCT) = range(15)
-N_ES = 15
+# Packed arrays of the engine kernels (the compiled loop steps them without Python objects):
+# parameters ep[EP_*] and state es[ES_*], declared in mjroll.layout (ENGINE_PARAMS,
+# ENGINE_STATE).
+from mjroll.layout import ENGINE_PARAMS, ENGINE_STATE  # noqa: E402
+
+globals().update(ENGINE_PARAMS.constants())
+globals().update(ENGINE_STATE.constants())
 
 
 @njit
@@ -154,6 +150,15 @@ def aeo_available(ep, rotor_speed):
     a = 2.0 * ep[EP_AEO_ENGINE_LIMIT]
     b = ep[EP_TRANS_LIMIT] * rotor_speed
     return a if a < b else b
+
+
+@njit
+def torque_gauge(ep, es, rotor_speed):
+    """The cockpit torque gauge: delivered and available engine power over the power that
+    100 % torque gives at ``rotor_speed`` [-] (fraction of 100 % Nr), as fractions [-]. The
+    one formula of the gauge: the pilot's observation, the history and the summaries read it."""
+    scale = ep[EP_P100] * rotor_speed
+    return es[ES_POWER_DELIVERED] / scale, es[ES_POWER_AVAILABLE] / scale
 
 
 @njit
@@ -251,8 +256,8 @@ class Engine:
         import numpy as np
 
         self.params = params
-        self.p = np.zeros(N_EP)
-        self.s = np.zeros(N_ES)
+        self.p = ENGINE_PARAMS.zeros()
+        self.s = ENGINE_STATE.zeros()
         p100 = params.power_100pct
         self.p[EP_P100] = p100
         self.p[EP_TRANS_LIMIT] = params.transmission_limit_pct * 0.01 * p100

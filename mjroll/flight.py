@@ -34,37 +34,32 @@ import math
 import numpy as np
 
 from mjroll._jit import njit, py_func
-from mjroll.engine import (
-    EP_P100, ES_POWER_AVAILABLE, ES_POWER_DELIVERED, ES_ROTOR_POWER_DELIVERED, Engine,
-    engine_step,
-)
+from mjroll.engine import ES_ROTOR_POWER_DELIVERED, Engine, engine_step, torque_gauge
 from mjroll.forces import (
     CT_COLLECTIVE, CT_LATERAL, CT_LONGITUDINAL, CT_PEDAL, G_S_MAIN, G_S_TAIL, OUT_MAIN_A1,
-    OUT_MAIN_B1, ST_OMEGA_MAIN,
-    ST_OMEGA_TAIL, ST_RHO, AircraftData, ForceModel, drive_inertias, flight_wrench,
+    OUT_MAIN_B1, OUT_MAIN_POWER, OUT_TAIL_POWER, ST_OMEGA_MAIN,
+    ST_OMEGA_TAIL, ST_RHO, ST_Z, AircraftData, ForceModel, drive_inertias, flight_wrench,
 )
-from mjroll.frames import quat_from_euler
+from mjroll.frames import euler_from_rotation, quat_from_euler, rotation_entries
+from mjroll.layout import CONTROLS, FLIGHT_INDEX, FLIGHT_PARAMS, FLIGHT_STATE, OBSERVATION
 from mjroll.types import (
-    K_BRAKE, K_COLLECTIVE, K_LATERAL, K_LONGITUDINAL, K_PEDAL, N_CONTROLS, N_OBS, O_ACCEL,
+    K_BRAKE, K_COLLECTIVE, K_LATERAL, K_LONGITUDINAL, K_PEDAL, O_ACCEL,
     O_AIRSPEED, O_CLIMB_RATE, O_DISC_TILT, O_DT, O_GROUND_SPEED, O_LATERAL_SPEED, O_ON_GROUND,
     O_PITCH, O_PITCH_RATE, O_ROLL, O_ROLL_RATE, O_ROTOR_SPEED, O_TAS, O_TIME, O_TORQUE,
     O_TORQUE_AVAILABLE, O_WEIGHT_ON_WHEELS, O_WHEEL_MAIN, O_WHEEL_MIN, O_WHEEL_TAIL, O_X, O_Y,
     O_YAW, O_YAW_RATE, Controls, Observation, controls_to_array, obs_to_dataclass,
 )
-from mjroll.vehicle import Vehicle
+from mjroll.vehicle import Vehicle, wheel_height
 
-# Packed arrays of the flight kernels (shared with the compiled loop, mjroll.loop).
-# fp[...]: constants of the drive, the pilot's view and the wind
-(FP_OMEGA_MAIN, FP_OMEGA_TAIL, FP_KINETIC, FP_GOVERNOR_RATE, FP_MAST, FP_DT, FP_SHAFT, FP_WIND,
- FP_RADII, FP_INV_WEIGHT) = (0, 1, 2, 3, 4, 7, 8, 17, 20, 23)
-N_FP = 24
-# fs[...]: rotor speed [-], its lowest value [-], the last ground speed [m/s] and the
-# filtered acceleration [m/s^2] of the pilot's view (1.0 in FS_HAS_PREV once it has one)
-FS_NR, FS_MIN_NR, FS_PREV_VX, FS_ACCEL, FS_HAS_PREV = range(5)
-N_FS = 5
-# fi[...] (int): wheel sites, touch-sensor addresses, free-joint qpos and dof addresses
-FI_WHEEL_SITE, FI_TOUCH, FI_RQ, FI_RV = 0, 3, 6, 7
-N_FI = 8
+# Packed arrays of the flight kernels (shared with the compiled loop, mjroll.loop), declared in
+# mjroll.layout: fp[FP_*] the constants of the drive, the pilot's view and the wind
+# (FLIGHT_PARAMS); fs[FS_*] the rotor speed [-], its lowest value [-], the last ground speed
+# [m/s] and the filtered acceleration [m/s^2] of the pilot's view (1.0 in FS_HAS_PREV once it
+# has one) (FLIGHT_STATE); fi[FI_*] (int) wheel sites, touch-sensor addresses, free-joint
+# qpos and dof addresses (FLIGHT_INDEX).
+globals().update(FLIGHT_PARAMS.constants())
+globals().update(FLIGHT_STATE.constants())
+globals().update(FLIGHT_INDEX.constants())
 
 
 @njit
@@ -82,7 +77,7 @@ def flight_forces(ctl, brakes, fm_state, fm_controls, fp, fs, ep, es, moment_acc
     fm_state[ST_OMEGA_MAIN] = fp[FP_OMEGA_MAIN] * nr
     fm_state[ST_OMEGA_TAIL] = fp[FP_OMEGA_TAIL] * nr
     flight_wrench(*fw)
-    p_rotors = out[6] + out[7]
+    p_rotors = out[OUT_MAIN_POWER] + out[OUT_TAIL_POWER]
     # governor: ask for the rotors' power plus what restores 100 % Nr within its time
     # constant; the engines deliver what they can (mjroll.engine)
     kinetic = fp[FP_KINETIC]
@@ -108,16 +103,11 @@ def flight_observe(obs, t, x0, y0, qpos, qvel, out, fp, fs, fi, site_xpos, senso
     :meth:`Flight.observe`)."""
     rq, rv = fi[FI_RQ], fi[FI_RV]
     x, y = qpos[rq], qpos[rq + 1]
-    w, qx, qy, qz = qpos[rq + 3], qpos[rq + 4], qpos[rq + 5], qpos[rq + 6]
     vx, vy, vz = qvel[rv], qvel[rv + 1], qvel[rv + 2]
     p, qq, r = qvel[rv + 3], qvel[rv + 4], qvel[rv + 5]
-    # Euler angles (aerospace sense) from the quaternion of a y-left, z-up body frame
-    r00 = 1.0 - 2.0 * (qy * qy + qz * qz)
-    r10 = 2.0 * (qx * qy + w * qz)
-    r20 = 2.0 * (qx * qz - w * qy)
-    r21 = 2.0 * (qy * qz + w * qx)
-    r22 = 1.0 - 2.0 * (qx * qx + qy * qy)
-    obs[O_PITCH] = math.asin(max(-1.0, min(1.0, r20)))
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(qpos, rq + 3)
+    roll, pitch, yaw = euler_from_rotation(r00, r10, r20, r21, r22)
+    obs[O_PITCH] = pitch
     # the main rotor's tip-path plane: its normal (-a1, -b1, 1) in shaft axes (a1 > 0 tilts
     # the disc back, b1 > 0 toward -y_s; mjroll.rotor), to body, then to the runway frame
     a1, b1 = out[OUT_MAIN_A1], out[OUT_MAIN_B1]
@@ -125,12 +115,10 @@ def flight_observe(obs, t, x0, y0, qpos, qvel, out, fp, fs, fi, site_xpos, senso
     nbx = -a1 * fp[s] - b1 * fp[s + 3] + fp[s + 6]
     nby = -a1 * fp[s + 1] - b1 * fp[s + 4] + fp[s + 7]
     nbz = -a1 * fp[s + 2] - b1 * fp[s + 5] + fp[s + 8]
-    r01 = 2.0 * (qx * qy - w * qz)
-    r02 = 2.0 * (qx * qz + w * qy)
     obs[O_DISC_TILT] = math.atan2(r00 * nbx + r01 * nby + r02 * nbz,
                                   r20 * nbx + r21 * nby + r22 * nbz)
-    obs[O_ROLL] = math.atan2(r21, r22)
-    obs[O_YAW] = -math.atan2(r10, r00)
+    obs[O_ROLL] = roll
+    obs[O_YAW] = yaw
     obs[O_ROLL_RATE] = p
     obs[O_PITCH_RATE] = -qq
     obs[O_YAW_RATE] = -r
@@ -151,9 +139,9 @@ def flight_observe(obs, t, x0, y0, qpos, qvel, out, fp, fs, fi, site_xpos, senso
     fs[FS_PREV_VX] = vx
     fs[FS_HAS_PREV] = 1.0
     obs[O_ACCEL] = fs[FS_ACCEL]
-    h0 = site_xpos[fi[FI_WHEEL_SITE], 2] - fp[FP_RADII]
-    h1 = site_xpos[fi[FI_WHEEL_SITE + 1], 2] - fp[FP_RADII + 1]
-    h2 = site_xpos[fi[FI_WHEEL_SITE + 2], 2] - fp[FP_RADII + 2]
+    h0 = wheel_height(site_xpos, fi[FI_WHEEL_SITE], fp[FP_RADII])
+    h1 = wheel_height(site_xpos, fi[FI_WHEEL_SITE + 1], fp[FP_RADII + 1])
+    h2 = wheel_height(site_xpos, fi[FI_WHEEL_SITE + 2], fp[FP_RADII + 2])
     hm = h0 if h0 < h1 else h1
     obs[O_WHEEL_MAIN] = hm
     obs[O_WHEEL_TAIL] = h2
@@ -163,9 +151,7 @@ def flight_observe(obs, t, x0, y0, qpos, qvel, out, fp, fs, fi, site_xpos, senso
     obs[O_ON_GROUND] = 1.0 if load > 0.0 else 0.0
     obs[O_WEIGHT_ON_WHEELS] = load * fp[FP_INV_WEIGHT]
     nr = fs[FS_NR]
-    # the torque gauge: engine power over the power that 100 % torque gives at this Nr
-    obs[O_TORQUE] = es[ES_POWER_DELIVERED] / (ep[EP_P100] * nr)
-    obs[O_TORQUE_AVAILABLE] = es[ES_POWER_AVAILABLE] / (ep[EP_P100] * nr)
+    obs[O_TORQUE], obs[O_TORQUE_AVAILABLE] = torque_gauge(ep, es, nr)
     obs[O_ROTOR_SPEED] = nr
 
 
@@ -217,7 +203,7 @@ class Flight:
         zt = g[G_S_TAIL + 6:G_S_TAIL + 9]
         km = -i_main * self.omega_main
         kt = -i_tail * self.omega_tail
-        fp = self.fp = np.zeros(N_FP)
+        fp = self.fp = FLIGHT_PARAMS.zeros()
         fp[FP_OMEGA_MAIN], fp[FP_OMEGA_TAIL] = self.omega_main, self.omega_tail
         fp[FP_KINETIC] = i_total * self.omega_main ** 2  # I Omega0^2 [J]
         fp[FP_GOVERNOR_RATE] = 1.0 / drive.governor_time_constant
@@ -227,24 +213,25 @@ class Flight:
         fp[FP_WIND:FP_WIND + 3] = self.wind
         fp[FP_RADII:FP_RADII + 3] = vehicle.tire_radii
         fp[FP_INV_WEIGHT] = 1.0 / vehicle.weight
-        self.fs = np.zeros(N_FS)
+        self.fs = FLIGHT_STATE.zeros()
         self.fs[FS_NR] = 1.0
-        self.fi = np.zeros(N_FI, dtype=np.int64)
-        self.fi[FI_WHEEL_SITE:FI_WHEEL_SITE + 3] = vehicle._wheel_site
-        self.fi[FI_TOUCH:FI_TOUCH + 3] = vehicle._touch_adr
-        self.fi[FI_RQ], self.fi[FI_RV] = vehicle._root_qpos, vehicle._root_dof
+        self.fi = FLIGHT_INDEX.zeros()
+        vk = vehicle.kernels()
+        self.fi[FI_WHEEL_SITE:FI_WHEEL_SITE + 3] = vk.wheel_sites
+        self.fi[FI_TOUCH:FI_TOUCH + 3] = vk.touch_adr
+        self.fi[FI_RQ], self.fi[FI_RV] = vk.root_qpos, vk.root_dof
         d = vehicle.data
         m = self.model
-        self.wrench_args = (d.qpos, d.qvel, vehicle._root_qpos, vehicle._root_dof, self.wind,
+        self.wrench_args = (d.qpos, d.qvel, vk.root_qpos, vk.root_dof, self.wind,
                             m.state, m.controls, m.geometry, m.p_main, m.p_tail, m.p_fus,
                             m.p_dl, m.p_wing, m.p_stab, m.p_fin, m.p_sched, m.p_wake, m.p_tf,
-                            m.scratch, m.out, vehicle._force_body, vehicle._moment_body)
-        self.ctl = np.zeros(N_CONTROLS)
-        self.obs = np.zeros(N_OBS)
+                            m.scratch, m.out, vk.force_body, vk.moment_body)
+        self.ctl = CONTROLS.zeros()
+        self.obs = OBSERVATION.zeros()
         self.out = m.out
         # one tuple for the force kernel: the same arrays the compiled loop steps
         self.forces_args = (self.ctl, vehicle.brake_command, m.state, m.controls, self.fp,
-                            self.fs, self.engine.p, self.engine.s, vehicle._moment_body, m.out,
+                            self.fs, self.engine.p, self.engine.s, vk.moment_body, m.out,
                             self.wrench_args)
         self.observe_args = (d.qpos, d.qvel, m.out, self.fp, self.fs, self.fi, d.site_xpos,
                              d.sensordata, self.engine.p, self.engine.s)
@@ -292,7 +279,8 @@ class Flight:
         st[ST_OMEGA_MAIN] = self.omega_main * self.rotor_speed
         st[ST_OMEGA_TAIL] = self.omega_tail * self.rotor_speed
         flight_wrench(*args)
-        self.engine.step(0.0, self.out[6] + self.out[7], 0.0, self.rotor_speed)
+        self.engine.step(0.0, self.out[OUT_MAIN_POWER] + self.out[OUT_TAIL_POWER], 0.0,
+                         self.rotor_speed)
 
     # ------------------------------------------------------------------ pilot's view
     def observe(self, obs: Observation, t: float, x0: float, y0: float) -> None:
@@ -317,9 +305,10 @@ class Flight:
         gear = veh.extended_gear()
         rot_quat = quat_from_euler(res.roll, res.pitch, 0.0)
         d = veh.data
-        rq, rv = veh._root_qpos, veh._root_dof
-        trimmer._set_state(res.unknowns, airspeed, 0.0, wheel_height)
-        z_cg = float(trimmer.model.state[6])
+        vk = veh.kernels()
+        rq, rv = vk.root_qpos, vk.root_dof
+        trimmer.set_state(res.unknowns, airspeed, 0.0, wheel_height)
+        z_cg = float(trimmer.model.state[ST_Z])
         veh.reset(x=x)
         veh.set_arm_angles(gear["arm_angles"])
         d.qpos[rq:rq + 3] = (x, 0.0, z_cg)

@@ -84,76 +84,20 @@ from mjroll.params import UNIT_SUFFIXES, parameter
 
 RHO0 = 1.225  # [kg/m^3] ISA sea-level density (calibrated airspeed)
 
-# --------------------------------------------------------------------------- state layout
-ST_U, ST_V, ST_W = 0, 1, 2          # CG velocity relative to the air, body axes [m/s]
-ST_P, ST_Q, ST_R = 3, 4, 5          # body rates [rad/s]
-ST_Z = 6                            # CG height above the runway [m]
-ST_R20, ST_R21, ST_R22 = 7, 8, 9    # third row of body->world rotation (world z of body axes)
-ST_RHO = 10                         # air density [kg/m^3]
-ST_OMEGA_MAIN = 11                  # main-rotor speed [rad/s]
-ST_OMEGA_TAIL = 12                  # tail-rotor speed [rad/s]
-ST_LAMI_MAIN = 13                   # warm start / last induced inflow ratio, main [-]
-ST_LAMI_TAIL = 14                   # same, tail [-]
-ST_SIZE = 15
+# --------------------------------------------------------------------------- packed arrays
+# Declared in mjroll.layout (each field's unit and meaning is there): the state ST_* (CG
+# velocity relative to the air and body rates in body axes, CG height, world z of the body
+# axes, density, rotor speeds, inflow warm starts), the controls CT_*, the geometry G_* (hub
+# positions and body->shaft rotations, surface points), the tail-rotor/fin parameters TF_* and
+# the outputs OUT_* (total force and moment, rotor powers, thrust, inflow, flapping, download,
+# surface loads).
+from mjroll.layout import FORCE_CONTROLS, FORCE_GEOMETRY, FORCE_OUT, FORCE_STATE, TAIL_FIN  # noqa: E402
 
-# --------------------------------------------------------------------------- controls
-CT_COLLECTIVE = 0     # main-rotor blade pitch at 0.75 R [rad]
-CT_LONGITUDINAL = 1   # B1 [rad], > 0 disc forward
-CT_LATERAL = 2        # A1 [rad], > 0 disc to starboard
-CT_PEDAL = 3          # tail-rotor blade pitch at 0.75 R [rad]
-CT_SIZE = 4
-
-# --------------------------------------------------------------------------- geometry layout
-G_HUB_MAIN = 0        # 3: main hub position, body [m]
-G_S_MAIN = 3          # 9: body->shaft rotation, row-major
-G_HUB_TAIL = 12       # 3
-G_S_TAIL = 15         # 9
-G_WING = 24           # 3: wing_ac
-G_STAB = 27           # 3: stabilator_ac
-G_FIN = 30            # 3: fin_ac
-G_SIZE = 33
-
-# --------------------------------------------------------------------------- tail/fin params
-TF_FIN_AREA = 0       # fin area blocked by the tail rotor [m^2]
-TF_DISC_AREA = 1      # tail-rotor disc area [m^2]
-TF_PUSHER = 2         # 1: pusher (fin on the inflow side)
-TF_K_BLOCK_PUSHER = 3
-TF_K_BLOCK_TRACTOR = 4
-TF_K_POWER = 5
-TF_K_WAKE_PUSHER = 6
-TF_K_WAKE_TRACTOR = 7
-TF_SIZE = 8
-
-# --------------------------------------------------------------------------- outputs
-OUT_FORCE = 0         # 3: total force, body [N]
-OUT_MOMENT = 3        # 3: total moment about the CG, body [N m]
-OUT_MAIN_POWER = 6    # main-rotor shaft power [W]
-OUT_TAIL_POWER = 7    # tail-rotor shaft power after the fin correction [W]
-OUT_MAIN_THRUST = 8   # [N]
-OUT_MAIN_VI = 9       # [m/s]
-OUT_MAIN_CHI = 10     # [rad]
-OUT_MAIN_KG = 11      # ground-effect factor [-]
-OUT_MAIN_A0 = 12      # coning [rad]
-OUT_MAIN_A1 = 13      # longitudinal flapping [rad]
-OUT_MAIN_B1 = 14      # lateral flapping [rad]
-OUT_MAIN_MU = 15      # [-]
-OUT_MAIN_CT = 16      # [-]
-OUT_TAIL_THRUST = 17  # net, after the fin correction [N]
-OUT_TAIL_VI = 18      # [m/s]
-OUT_DOWNLOAD = 19     # [N], positive down the shaft
-OUT_FUS_DRAG_X = 20   # fuselage force x, body [N]
-OUT_WING_LIFT_Z = 21  # wing force z, body [N]
-OUT_STAB_Z = 22       # stabilator force z, body [N]
-OUT_FIN_Y = 23        # fin force y, body [N]
-OUT_STAB_INCIDENCE = 24  # scheduled stabilator incidence [rad]
-OUT_STAB_ALPHA = 25   # stabilator angle of attack [rad]
-OUT_STAB_WAKE = 26    # main-rotor wake velocity at the stabilator, shaft z [m/s]
-OUT_FIN_WAKE = 27     # main-rotor wake velocity at the fin, shaft z [m/s]
-OUT_TR_FIN_WAKE = 28  # tail-rotor flow factor at the fin (information) [-]
-OUT_HUB_HEIGHT = 29   # main hub height above the runway [m]
-OUT_MAIN_MOMENT = 30  # 3: main-rotor hub moment, body [N m] (hinge offset etc.)
-OUT_AIRSPEED = 33     # true airspeed at the CG [m/s]
-OUT_SIZE_TOTAL = 34
+globals().update(FORCE_STATE.constants())
+globals().update(FORCE_CONTROLS.constants())
+globals().update(FORCE_GEOMETRY.constants())
+globals().update(TAIL_FIN.constants())
+globals().update(FORCE_OUT.constants())
 
 SCRATCH_SIZE = 2 * OUT_SIZE + FUS_OUT_SIZE + DL_OUT_SIZE + 3 * SF_OUT_SIZE + 2 * WK_OUT_SIZE
 
@@ -194,12 +138,12 @@ def _height(st, rx, ry, rz):
 @njit
 def _add(out, rx, ry, rz, fx, fy, fz, mx, my, mz):
     """Accumulate a force at body point r and a moment into the total about the CG."""
-    out[0] += fx
-    out[1] += fy
-    out[2] += fz
-    out[3] += ry * fz - rz * fy + mx
-    out[4] += rz * fx - rx * fz + my
-    out[5] += rx * fy - ry * fx + mz
+    out[OUT_FORCE] += fx
+    out[OUT_FORCE + 1] += fy
+    out[OUT_FORCE + 2] += fz
+    out[OUT_MOMENT] += ry * fz - rz * fy + mx
+    out[OUT_MOMENT + 1] += rz * fx - rx * fz + my
+    out[OUT_MOMENT + 2] += rx * fy - ry * fx + mz
 
 
 @njit(cache=True)
@@ -730,7 +674,7 @@ class ForceModel:
         self.p_sched = data.schedule.to_array()
         self.p_wake = data.wake.to_array()
         tf = data.tail_fin
-        self.p_tf = np.zeros(TF_SIZE)
+        self.p_tf = TAIL_FIN.zeros()
         self.p_tf[TF_FIN_AREA] = tf.fin_area_blocked
         self.p_tf[TF_DISC_AREA] = data.tail_rotor.disc_area
         self.p_tf[TF_PUSHER] = 1.0 if tf.pusher else 0.0
@@ -739,7 +683,7 @@ class ForceModel:
         self.p_tf[TF_K_POWER] = tf.k_power
         self.p_tf[TF_K_WAKE_PUSHER] = tf.k_wake_pusher
         self.p_tf[TF_K_WAKE_TRACTOR] = tf.k_wake_tractor
-        g = np.zeros(G_SIZE)
+        g = FORCE_GEOMETRY.zeros()
         g[G_HUB_MAIN:G_HUB_MAIN + 3] = geometry["main_hub"]
         g[G_S_MAIN:G_S_MAIN + 9] = np.asarray(geometry["main_shaft"], float).reshape(9)
         g[G_HUB_TAIL:G_HUB_TAIL + 3] = geometry["tail_hub"]
@@ -748,14 +692,14 @@ class ForceModel:
         g[G_STAB:G_STAB + 3] = geometry["stabilator"]
         g[G_FIN:G_FIN + 3] = geometry["fin"]
         self.geometry = g
-        self.state = np.zeros(ST_SIZE)
+        self.state = FORCE_STATE.zeros()
         self.state[ST_R22] = 1.0
         self.state[ST_RHO] = RHO0
         self.state[ST_OMEGA_MAIN] = data.main_rotor.omega_nominal
         self.state[ST_OMEGA_TAIL] = data.tail_rotor.omega_nominal
-        self.controls = np.zeros(CT_SIZE)
+        self.controls = FORCE_CONTROLS.zeros()
         self.scratch = np.zeros(SCRATCH_SIZE)
-        self.out = np.zeros(OUT_SIZE_TOTAL)
+        self.out = FORCE_OUT.zeros()
         self._args = (self.state, self.controls, self.geometry, self.p_main, self.p_tail,
                       self.p_fus, self.p_dl, self.p_wing, self.p_stab, self.p_fin, self.p_sched,
                       self.p_wake, self.p_tf, self.scratch, self.out)

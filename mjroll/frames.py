@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from mjroll._jit import njit
+from mjroll._jit import njit, py_func
 
 
 def quat_to_matrix(q) -> np.ndarray:
@@ -54,18 +54,28 @@ def rotation_entries(q, i):
             2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y))
 
 
-def euler_from_quat(q) -> tuple[float, float, float]:
-    """Aerospace (roll, pitch, yaw) [rad] of a body->world quaternion (w, x, y, z)."""
-    w, x, y, z = (float(v) for v in q)
-    r20 = 2 * (x * z - w * y)
-    r21 = 2 * (y * z + w * x)
-    r22 = 1 - 2 * (x * x + y * y)
-    r10 = 2 * (x * y + w * z)
-    r00 = 1 - 2 * (y * y + z * z)
+@njit(cache=True)
+def euler_from_rotation(r00, r10, r20, r21, r22):
+    """Aerospace (roll, pitch, yaw) [rad] from the entries of R (body -> world) of the z-up
+    frames, R = Rz(-yaw) Ry(-pitch) Rx(roll): the one Euler-angle formula of mjroll."""
     pitch = math.asin(max(-1.0, min(1.0, r20)))
     roll = math.atan2(r21, r22)
     yaw = -math.atan2(r10, r00)
     return roll, pitch, yaw
+
+
+@njit(cache=True)
+def euler_angles(q, i):
+    """Aerospace (roll, pitch, yaw) [rad] of the unit quaternion q[i:i+4] (w, x, y, z;
+    scalar code for the compiled kernels)."""
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(q, i)
+    return euler_from_rotation(r00, r10, r20, r21, r22)
+
+
+def euler_from_quat(q) -> tuple[float, float, float]:
+    """Aerospace (roll, pitch, yaw) [rad] of a body->world quaternion (w, x, y, z)."""
+    q = np.asarray(q, dtype=float)
+    return tuple(float(a) for a in py_func(euler_angles)(q, 0))
 
 
 def quat_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:

@@ -14,10 +14,11 @@ What runs inside
 ----------------
 Every kernel is the one the Python objects use (single source):
 :func:`mjroll.flight.flight_forces` (force model, engines, rotor speed),
-``Vehicle._pre_step``/``_post_step`` (wrench flush, gas struts, brakes; MuJoCo warnings and
-non-finite states), :func:`mjroll.flight.flight_observe`,
+:func:`mjroll.vehicle.pre_step`/:func:`~mjroll.vehicle.post_step` (wrench flush, gas
+struts, brakes; MuJoCo warnings and non-finite states), :func:`mjroll.flight.flight_observe`,
 :func:`mjroll.phases.phases_update`, :func:`checks` (the takeoff's own outcomes),
-:func:`record_row` (the history) and the pilot.
+:func:`mjroll.history.record_row` (the history's one writer) and the pilot. Their arguments
+come from one named :class:`RunState`, built once per run.
 
 The pilot
 ---------
@@ -30,8 +31,9 @@ copies, and calls :func:`fly` again (the *generic path*, :meth:`Run.advance`).
 
 Snapshots
 ---------
-Everything a run carries from one step to the next is in the arrays of a :class:`Run` plus
-MuJoCo's state, so :meth:`Run.snapshot` / :meth:`Run.restore` fork a takeoff at any step:
+Everything a run carries from one step to the next is in the arrays of its :class:`RunState`
+named in :data:`CARRIED`, plus MuJoCo's state, so :meth:`mjroll.sim.Simulation.snapshot` /
+``restore`` fork a takeoff at any step (copying those fields by name):
 the rest of it is flown exactly as from the start (``tests/scenarios/test_compiled_loop.py``).
 
 Status codes (:func:`fly` returns one)
@@ -54,25 +56,24 @@ import os
 
 import numpy as np
 
+from typing import NamedTuple
+
 from mjroll import units
 from mjroll._jit import JIT_ENABLED, njit
 from mjroll.engine import engine_fail
 from mjroll.flight import flight_forces, flight_observe
-from mjroll.forces import (
-    OUT_DOWNLOAD, OUT_MAIN_A1, OUT_MAIN_B1, OUT_MAIN_KG, OUT_MAIN_POWER, OUT_MAIN_THRUST,
-    OUT_MAIN_VI, OUT_TAIL_POWER,
-)
+from mjroll.history import record_row
+from mjroll.layout import CHECK_LIMITS, CHECK_STATE, LOOP_FLOATS, LOOP_INTS
 from mjroll.phases import (
-    E_END, E_ENGINE_FAILURE, E_LIFTOFF, E_ROTATION, E_TOUCHDOWN, KIND_CONTINUED, PL_LIFTOFF_SPEED, PS_DECISION, event_value,
-    has_event, phases_finished, phases_update,
+    E_END, E_ENGINE_FAILURE, E_LIFTOFF, E_ROTATION, E_TOUCHDOWN, EVF_AIRSPEED, EVF_HEIGHT,
+    EVF_TIME, KIND_CONTINUED, PL_LIFTOFF_SPEED, PS_DECISION, PS_PHASE, event_value, has_event,
+    phases_finished, phases_update,
 )
-from mjroll.engine import EP_P100, ES_POWER_AVAILABLE, ES_POWER_DELIVERED
-from mjroll.flight import FS_NR
 from mjroll.types import (
-    C_HOLD, C_TORQUE, K_COLLECTIVE, K_LATERAL, K_LONGITUDINAL, K_PEDAL, O_AIRSPEED, O_DT, O_PITCH,
-    O_ROLL, O_ROTOR_SPEED, O_TORQUE_AVAILABLE, O_WHEEL_MIN, O_X, O_Y,
+    C_HOLD, C_TORQUE, O_AIRSPEED, O_DT, O_PITCH, O_ROLL, O_ROTOR_SPEED, O_TORQUE_AVAILABLE,
+    O_WHEEL_MIN, O_X, O_Y,
 )
-from mjroll.vehicle import _post_step, _pre_step, strut_kinematics
+from mjroll.vehicle import post_step, pre_step
 
 # ------------------------------------------------------------------ MuJoCo's C mj_step
 
@@ -165,35 +166,88 @@ def pilot_address(step):
 
 
 # ------------------------------------------------------------------ packed arrays
-# li[...] (int64): loop counters and addresses
-(LI_STEP, LI_PILOT_COUNT, LI_PILOT_EVERY, LI_EVERY, LI_REC_N, LI_WARN_TOTAL, LI_EXTERNAL,
- LI_PILOT_PENDING, LI_MJ_STEP, LI_MODEL, LI_DATA, LI_PILOT, LI_CONTACT_GEOM, LI_RQ) = range(14)
-N_LI = 14
-# lf[...]: MuJoCo's clock [s], the clock at the start [s], start position x, y [m], the
-# physics step [s], the stop distance [m] (inf: none)
-LF_TIME, LF_T0, LF_X0, LF_Y0, LF_DT, LF_MAX_DISTANCE = range(6)
-N_LF = 6
-# ck[...]: the takeoff's check limits
-(CK_KIND, CK_LIFTOFF_TOL, CK_NO_LIFTOFF_TIME, CK_OVER_TORQUE_TOL, CK_MIN_NR, CK_MAX_PITCH,
- CK_MAX_ROLL, CK_HALF_WIDTH, CK_RUNWAY_LENGTH, CK_EARLY_STOP, CK_FLOOR) = range(11)
-N_CK = 11
-# cs[...]: the checks' state: abort code, when, three values for its message; the time the
-# command exceeded the available torque [s]; the largest centreline offset [m]; the peak
-# tyre loads of the landing impact of a rejected takeoff [N] (the touchdown window)
-(CS_ABORT, CS_ABORT_TIME, CS_V1, CS_V2, CS_V3, CS_OVER_COMMAND_TIME, CS_MAX_OFFSET,
- CS_LANDING_PEAK) = range(8)
-N_CS = CS_LANDING_PEAK + 3
+# li[LI_*] (int64): loop counters and addresses; lf[LF_*]: the clock and the start; ck[CK_*]:
+# the takeoff's check limits; cs[CS_*]: the checks' state (abort code, when, three values for
+# its message; the time the command exceeded the available torque; the largest centreline
+# offset; the peak tyre loads of a rejected takeoff's landing impact). Declared in
+# mjroll.layout (LOOP_INTS, LOOP_FLOATS, CHECK_LIMITS, CHECK_STATE).
+globals().update(LOOP_INTS.constants())
+globals().update(LOOP_FLOATS.constants())
+globals().update(CHECK_LIMITS.constants())
+globals().update(CHECK_STATE.constants())
 LANDING_WINDOW = 1.0
 """[s] after the touchdown of a rejected takeoff, the tyre loads count as the landing's (the
 impact and the struts' first stroke; the braking that follows is not a landing load)."""
 ABORTS = (None, "failure_on_runway", "early_liftoff", "late_liftoff", "no_liftoff",
           "low_rotor_speed", "attitude_limit", "left_runway", "runway_overrun", "below_15ft")
 """Outcomes of the takeoff's own checks, by their code in ``cs[CS_ABORT]``."""
-(A_NONE, A_FAILURE_ON_RUNWAY, A_EARLY, A_LATE, A_NO_LIFTOFF, A_LOW_NR, A_ATTITUDE,
- A_LEFT_RUNWAY, A_OVERRUN, A_BELOW_FLOOR) = range(10)
+_ABORT_CONSTS = ("A_NONE", "A_FAILURE_ON_RUNWAY", "A_EARLY", "A_LATE", "A_NO_LIFTOFF",
+                 "A_LOW_NR", "A_ATTITUDE", "A_LEFT_RUNWAY", "A_OVERRUN", "A_BELOW_FLOOR")
+globals().update({c: k for k, c in enumerate(_ABORT_CONSTS)})
 
-(STATUS_STEPS, STATUS_FINISHED, STATUS_ABORT, STATUS_CONTACT, STATUS_DISTANCE, STATUS_WARNING,
- STATUS_NONFINITE, STATUS_PILOT) = range(8)
+STATUSES = ("steps", "finished", "abort", "contact", "distance", "warning", "nonfinite",
+            "pilot")
+"""What :func:`fly` returns, by code (``STATUS_STEPS`` ...; the module docstring)."""
+globals().update({f"STATUS_{name.upper()}": k for k, name in enumerate(STATUSES)})
+
+
+class RunState(NamedTuple):
+    """Everything :func:`fly` reads and writes, by name: built once per run
+    (:meth:`mjroll.sim.Takeoff.fly_setup`) and passed to every call. numba takes it as one
+    argument; a snapshot copies the fields named in :data:`CARRIED`.
+
+    The tuple fields are argument packs of the kernels the loop calls: ``mj`` is ``(qpos,
+    qvel, geom_xpos, geom_xmat, warning_number)``; ``pre`` the arguments of
+    :func:`mjroll.vehicle.pre_step`; ``post_rest`` those of :func:`mjroll.vehicle.post_step`
+    after the warning counters; ``forces`` those of :func:`mjroll.flight.flight_forces`;
+    ``observe_rest`` those of :func:`mjroll.flight.flight_observe` after ``(obs, t, x0, y0)``;
+    ``rec_ground`` and ``rec_flight`` those of :func:`mjroll.history.record_ground` after
+    ``tow_force`` and of :func:`mjroll.history.record_flight` after ``qvel``. The array fields
+    after them are the same arrays by name (the ones a step carries to the next)."""
+
+    li: object              # LOOP_INTS
+    lf: object              # LOOP_FLOATS
+    mj: tuple
+    pre: tuple
+    post_rest: tuple
+    forces: tuple
+    observe_rest: tuple
+    rec_ground: tuple
+    rec_flight: tuple
+    plan: object            # mjroll.layout.PLAN
+    ps: object              # mjroll.layout.PHASE_STATE
+    cmd: object             # mjroll.layout.COMMAND
+    obs: object             # mjroll.layout.OBSERVATION
+    ctl: object             # mjroll.layout.CONTROLS
+    ck: object              # CHECK_LIMITS
+    cs: object              # CHECK_STATE
+    gp: object              # the compiled pilot's parameters (zeros(1): a Python pilot)
+    gs: object              # its state
+    hist: object            # (rows, N_HISTORY) history buffer
+    hist_phase: object      # (rows,) phase codes
+    hist_qpos: object       # (rows, nq) MuJoCo qpos
+    crash: object           # geom ids of the airframe's crash capsules
+    crash_size: object      # their geom_size rows
+    # carried in the argument packs above, named here for the snapshots
+    fs: object              # mjroll.layout.FLIGHT_STATE
+    es: object              # mjroll.layout.ENGINE_STATE
+    fm_state: object        # mjroll.layout.FORCE_STATE
+    fm_controls: object     # mjroll.layout.FORCE_CONTROLS
+    fm_scratch: object
+    fm_out: object          # mjroll.layout.FORCE_OUT
+    brake_command: object
+    brake_deflection: object
+    peak_tire_loads: object
+    peak_strut_strokes: object
+    force_body: object
+    moment_body: object
+
+
+CARRIED = ("ps", "cmd", "obs", "ctl", "fs", "es", "fm_state", "fm_controls", "fm_scratch",
+           "fm_out", "brake_command", "brake_deflection", "peak_tire_loads",
+           "peak_strut_strokes", "force_body", "moment_body", "cs", "li", "lf", "gs")
+"""The fields of a :class:`RunState` that a step carries to the next (with MuJoCo's
+``mjData``): what :meth:`mjroll.sim.Simulation.snapshot` copies and ``restore`` writes back."""
 
 
 @njit
@@ -213,7 +267,7 @@ def checks(ck, cs, plan, ps, obs, cmd, t, lifted_before, failed_now, sensordata,
     if failed_now and ck[CK_KIND] == KIND_CONTINUED and not lifted:
         _abort(cs, A_FAILURE_ON_RUNWAY, t, obs[O_X], obs[O_AIRSPEED], t)
     if not lifted_before and lifted:
-        v = event_value(ps, E_LIFTOFF, 4)
+        v = event_value(ps, E_LIFTOFF, EVF_AIRSPEED)
         v_lo = plan[PL_LIFTOFF_SPEED]
         if v < v_lo - ck[CK_LIFTOFF_TOL]:
             _abort(cs, A_EARLY, t, v, obs[O_X], 0.0)
@@ -221,7 +275,7 @@ def checks(ck, cs, plan, ps, obs, cmd, t, lifted_before, failed_now, sensordata,
             _abort(cs, A_LATE, t, v, 0.0, 0.0)
     if (has_event(ps, E_ROTATION) and not lifted_before and not lifted
             and ps[PS_DECISION] != 2.0
-            and t > event_value(ps, E_ROTATION, 1) + ck[CK_NO_LIFTOFF_TIME]):
+            and t > event_value(ps, E_ROTATION, EVF_TIME) + ck[CK_NO_LIFTOFF_TIME]):
         _abort(cs, A_NO_LIFTOFF, t, 0.0, 0.0, 0.0)
     if cmd[C_TORQUE] > obs[O_TORQUE_AVAILABLE] + ck[CK_OVER_TORQUE_TOL]:
         cs[CS_OVER_COMMAND_TIME] += obs[O_DT]
@@ -233,13 +287,13 @@ def checks(ck, cs, plan, ps, obs, cmd, t, lifted_before, failed_now, sensordata,
     if offset > cs[CS_MAX_OFFSET]:
         cs[CS_MAX_OFFSET] = offset
     if (ck[CK_EARLY_STOP] != 0.0 and ps[PS_DECISION] == 1.0
-            and event_value(ps, E_ENGINE_FAILURE, 3) > ck[CK_FLOOR]
+            and event_value(ps, E_ENGINE_FAILURE, EVF_HEIGHT) > ck[CK_FLOOR]
             and obs[O_WHEEL_MIN] < ck[CK_FLOOR]):
         # a continued takeoff below the FAR 29.59 floor cannot succeed any more: an analysis
         # that only needs to know that stops it here (marked as such)
         _abort(cs, A_BELOW_FLOOR, t, obs[O_WHEEL_MIN], obs[O_X], 0.0)
-    if has_event(ps, E_TOUCHDOWN) and t <= event_value(ps, E_TOUCHDOWN, 1) + LANDING_WINDOW:
-        for k in range(3):
+    if has_event(ps, E_TOUCHDOWN) and t <= event_value(ps, E_TOUCHDOWN, EVF_TIME) + LANDING_WINDOW:
+        for k in range(touch.shape[0]):
             load = sensordata[touch[k]]
             if load > cs[CS_LANDING_PEAK + k]:
                 cs[CS_LANDING_PEAK + k] = load
@@ -248,57 +302,6 @@ def checks(ck, cs, plan, ps, obs, cmd, t, lifted_before, failed_now, sensordata,
         _abort(cs, A_LEFT_RUNWAY, t, obs[O_X], offset, 0.0)
     if obs[O_X] > ck[CK_RUNWAY_LENGTH] and not ended:
         _abort(cs, A_OVERRUN, t, 0.0, 0.0, 0.0)
-
-
-@njit
-def record_row(row, t, qpos, qvel, sensordata, site_xpos, wheel_site, radii, touch, arm_qpos,
-               strut_geometry_top, strut_geometry_bottom, strut_extended, ctl, out, ep, es, fs,
-               wind):
-    """One history row of a flying run (the channels of :data:`mjroll.sim.HISTORY_CHANNELS`,
-    as ``Recorder.record`` writes them)."""
-    nr = fs[FS_NR]
-    row[0] = t
-    row[1] = qpos[0]
-    row[2] = qpos[1]
-    row[3] = qpos[2]
-    row[4] = math.hypot(qvel[0], qvel[1])
-    row[5] = qvel[2]
-    w, x, y, z = qpos[3], qpos[4], qpos[5], qpos[6]
-    r20 = 2 * (x * z - w * y)
-    r21 = 2 * (y * z + w * x)
-    r22 = 1 - 2 * (x * x + y * y)
-    r10 = 2 * (x * y + w * z)
-    r00 = 1 - 2 * (y * y + z * z)
-    row[7] = math.asin(max(-1.0, min(1.0, r20)))
-    row[6] = math.atan2(r21, r22)
-    row[8] = -math.atan2(r10, r00)
-    row[9] = qvel[3]
-    row[10] = -qvel[4]
-    row[11] = -qvel[5]
-    for k in range(3):
-        row[12 + k] = site_xpos[wheel_site[k], 2] - radii[k]
-        row[15 + k] = sensordata[touch[k]]
-        length = strut_kinematics(qpos[arm_qpos[k]], strut_geometry_top[k],
-                                  strut_geometry_bottom[k])[0]
-        row[18 + k] = strut_extended[k] - length
-    row[21] = 0.0
-    ax, ay, az = qvel[0] - wind[0], qvel[1] - wind[1], qvel[2] - wind[2]
-    row[22] = math.sqrt(ax ** 2 + ay ** 2 + az ** 2)
-    row[23] = ctl[K_COLLECTIVE]
-    row[24] = ctl[K_LONGITUDINAL]
-    row[25] = ctl[K_LATERAL]
-    row[26] = ctl[K_PEDAL]
-    row[27] = es[ES_POWER_DELIVERED] / (ep[EP_P100] * nr)
-    row[28] = es[ES_POWER_AVAILABLE] / (ep[EP_P100] * nr)
-    row[29] = out[OUT_MAIN_THRUST]
-    row[30] = out[OUT_MAIN_POWER]
-    row[31] = out[OUT_TAIL_POWER]
-    row[32] = out[OUT_MAIN_KG]
-    row[33] = out[OUT_MAIN_VI]
-    row[34] = out[OUT_DOWNLOAD]
-    row[35] = out[OUT_MAIN_A1]
-    row[36] = out[OUT_MAIN_B1]
-    row[37] = nr
 
 
 @njit
@@ -314,23 +317,20 @@ def airframe_contact(geom_xpos, geom_xmat, crash, crash_size):
 
 
 @njit
-def fly(n_max, li, lf, mj, pre, post_rest, forces, observe_rest, plan, ps, cmd, obs, ctl, ck,
-        cs, gp, gs, rec, hist, hist_phase, hist_qpos, crash, crash_size):
-    """Fly up to ``n_max`` physics steps; returns a ``STATUS_*`` code (module docstring).
-
-    ``mj`` is ``(qpos, qvel, geom_xpos, geom_xmat, warning_number)``; ``pre`` the arguments of
-    ``Vehicle._pre_step``; ``post_rest`` those of ``Vehicle._post_step`` after the warning
-    counters; ``forces`` those of :func:`mjroll.flight.flight_forces`; ``observe_rest`` those
-    of :func:`mjroll.flight.flight_observe` after ``(obs, t, x0, y0)``; ``rec`` the record
-    inputs of :func:`record_row` after ``(row, t, qpos, qvel)``.
-    """
-    qpos, qvel, geom_xpos, geom_xmat, warning_number = mj
-    es = forces[7]
+def fly(n_max, rs):
+    """Fly up to ``n_max`` physics steps of the run state ``rs`` (a :class:`RunState`);
+    returns a ``STATUS_*`` code (module docstring)."""
+    li, lf, plan, ps, cmd, obs, ctl = rs.li, rs.lf, rs.plan, rs.ps, rs.cmd, rs.obs, rs.ctl
+    ck, cs, gp, gs = rs.ck, rs.cs, rs.gp, rs.gs
+    hist, hist_phase, hist_qpos = rs.hist, rs.hist_phase, rs.hist_qpos
+    qpos, qvel, geom_xpos, geom_xmat, warning_number = rs.mj
+    es = rs.es
     every = li[LI_EVERY]
     pilot_every = li[LI_PILOT_EVERY]
     dt = lf[LF_DT]
     x0, y0, t0 = lf[LF_X0], lf[LF_Y0], lf[LF_T0]
     rq = li[LI_RQ]
+    sensordata, touch = rs.rec_ground[0], rs.rec_ground[4]
     for _ in range(n_max):
         if li[LI_PILOT_COUNT] % pilot_every == 0 and cmd[C_HOLD] == 0.0:
             if li[LI_EXTERNAL] != 0:
@@ -341,31 +341,31 @@ def fly(n_max, li, lf, mj, pre, post_rest, forces, observe_rest, plan, ps, cmd, 
             else:
                 pilot_call(li[LI_PILOT], gp, gs, obs, cmd, ctl)
         li[LI_PILOT_COUNT] += 1
-        flight_forces(*forces)
-        _pre_step(*pre)
+        flight_forces(*rs.forces)
+        pre_step(*rs.pre)
         mj_step_call(li[LI_MJ_STEP], li[LI_MODEL], li[LI_DATA])
         lf[LF_TIME] += dt
-        code, total = _post_step(warning_number, li[LI_WARN_TOTAL], *post_rest)
+        code, total = post_step(warning_number, li[LI_WARN_TOTAL], *rs.post_rest)
         if code != 0:
             li[LI_WARN_TOTAL] = total
             return STATUS_WARNING if code == 1 else STATUS_NONFINITE
         li[LI_STEP] += 1
         t = lf[LF_TIME] - t0
-        flight_observe(obs, t, x0, y0, *observe_rest)
+        flight_observe(obs, t, x0, y0, *rs.observe_rest)
         lifted = has_event(ps, E_LIFTOFF)
         failed_now = phases_update(plan, ps, obs, cmd)
         if failed_now:
             engine_fail(es, 0)
-        checks(ck, cs, plan, ps, obs, cmd, t, lifted, failed_now, rec[0], rec[4])
+        checks(ck, cs, plan, ps, obs, cmd, t, lifted, failed_now, sensordata, touch)
         if li[LI_STEP] % every == 0:
             n = li[LI_REC_N]
             if n < hist.shape[0]:
-                record_row(hist[n], t, qpos, qvel, *rec)
-                hist_phase[n] = ps[0]
+                record_row(hist[n], t, qpos, qvel, 0.0, rs.rec_ground, rs.rec_flight)
+                hist_phase[n] = ps[PS_PHASE]
                 for j in range(qpos.shape[0]):
                     hist_qpos[n, j] = qpos[j]
                 li[LI_REC_N] = n + 1
-        j = airframe_contact(geom_xpos, geom_xmat, crash, crash_size)
+        j = airframe_contact(geom_xpos, geom_xmat, rs.crash, rs.crash_size)
         if j >= 0:
             li[LI_CONTACT_GEOM] = j
             return STATUS_CONTACT
@@ -418,5 +418,5 @@ def abort_message(cs, plan, ck) -> tuple[str, str]:
     return name, text
 
 
-__all__ = ["fly", "checks", "record_row", "airframe_contact", "abort_message", "ABORTS",
-           "MJ_STEP_ADDRESS", "pilot_address", "np"]
+__all__ = ["fly", "checks", "airframe_contact", "abort_message", "ABORTS", "RunState",
+           "CARRIED", "MJ_STEP_ADDRESS", "pilot_address", "np"]

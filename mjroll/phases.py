@@ -50,7 +50,7 @@ vary linearly with wheel height from liftoff to the CDP; the pilot's data file h
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 from mjroll import units
 from mjroll.types import Command, Observation
@@ -62,7 +62,7 @@ REJECT = "reject"
 PHASES = (GROUND_ROLL, AEO_CLIMB, OEI, REJECT)
 
 EVENTS = ("rotation", "liftoff", "cdp", "engine_failure", "recognition", "touchdown", "stop",
-          "end")
+          "end")  # = mjroll.layout.EVENT_NAMES (the event records of the packed state)
 """Event names, in the order they normally happen."""
 
 STOPPED_SPEED = 0.1 * units.KT
@@ -125,23 +125,20 @@ class TakeoffPlan:
 # The phase logic runs as a kernel on packed arrays (the compiled loop, mjroll.loop, calls it
 # every step); TakeoffPhases wraps the same arrays for Python callers and tests.
 KIND_CODES = ("continued_takeoff", "all_engines_takeoff", "category_a_takeoff")
-KIND_CONTINUED, KIND_ALL_ENGINES, KIND_CATEGORY_A = range(3)
+KIND_CONTINUED, KIND_ALL_ENGINES, KIND_CATEGORY_A = (KIND_CODES.index(k) for k in KIND_CODES)
 FAILURE_CODES = ("none", "cdp", "time", "distance", "height", "airspeed")
-FAIL_NONE, FAIL_CDP, FAIL_TIME, FAIL_DISTANCE, FAIL_HEIGHT, FAIL_AIRSPEED = range(6)
-# plan[...] (SI): the TakeoffPlan; cdp NaN when there is none
-(PL_KIND, PL_GROUND_ROLL_TORQUE, PL_TAKEOFF_TORQUE, PL_OEI_TORQUE, PL_LIFTOFF_SPEED, PL_TOSS,
- PL_V_Y, PL_CDP, PL_END_HEIGHT, PL_FAILURE_AT, PL_FAILURE_VALUE, PL_RECOGNITION,
- PL_HOLD_AFTER_END, PL_LIFTOFF_HEIGHT) = range(14)
-N_PLAN = 14
-# state[...]: phase code, decision (0 none, 1 continue, 2 reject), lowest wheel height since
-# the failure, then one block of EV_SIZE per event: flag, time, distance, height, airspeed,
-# ground speed, climb rate
-PS_PHASE, PS_DECISION, PS_MIN_HEIGHT = range(3)
-EV_BASE = 3
-EV_SIZE = 7
-(E_ROTATION, E_LIFTOFF, E_CDP, E_ENGINE_FAILURE, E_RECOGNITION, E_TOUCHDOWN, E_STOP,
- E_END) = range(8)
-N_PHASE_STATE = EV_BASE + EV_SIZE * len(EVENTS)
+globals().update({f"FAIL_{name.upper()}": k for k, name in enumerate(FAILURE_CODES)})
+# plan[PL_*] (SI): the TakeoffPlan; state[PS_*]: phase code, decision (0 none, 1 continue,
+# 2 reject), lowest wheel height since the failure, then from EV_BASE one event record of
+# EV_SIZE per event (flag, time, distance, height, airspeed, ground speed, climb rate; the
+# EVF_* offsets within it). Declared in mjroll.layout (PLAN, PHASE_STATE, EVENT_RECORD).
+from mjroll.layout import EVENT_NAMES, EVENT_RECORD, PHASE_STATE, PLAN  # noqa: E402
+
+globals().update(PLAN.constants())
+globals().update(PHASE_STATE.constants())
+globals().update(EVENT_RECORD.constants())
+globals().update({f"E_{name.upper()}": k for k, name in enumerate(EVENT_NAMES)})
+assert EVENTS == EVENT_NAMES
 DECISIONS = (None, "continue", "reject")
 
 from mjroll._jit import njit, py_func  # noqa: E402
@@ -154,25 +151,26 @@ from mjroll.types import (  # noqa: E402
 
 @njit
 def has_event(ps, k):
-    return ps[EV_BASE + EV_SIZE * k] != 0.0
+    return ps[EV_BASE + EV_SIZE * k + EVF_FLAG] != 0.0
 
 
 @njit
 def event_value(ps, k, field):
-    """``field`` 1 time, 2 distance, 3 height, 4 airspeed, 5 ground speed, 6 climb rate."""
+    """``field`` an ``EVF_*`` offset of the event record: EVF_TIME, EVF_DISTANCE, EVF_HEIGHT,
+    EVF_AIRSPEED, EVF_GROUND_SPEED, EVF_CLIMB_RATE."""
     return ps[EV_BASE + EV_SIZE * k + field]
 
 
 @njit
 def record_event(ps, k, obs):
     b = EV_BASE + EV_SIZE * k
-    ps[b] = 1.0
-    ps[b + 1] = obs[O_TIME]
-    ps[b + 2] = obs[O_X]
-    ps[b + 3] = obs[O_WHEEL_MIN]
-    ps[b + 4] = obs[O_AIRSPEED]
-    ps[b + 5] = obs[O_GROUND_SPEED]
-    ps[b + 6] = obs[O_CLIMB_RATE]
+    ps[b + EVF_FLAG] = 1.0
+    ps[b + EVF_TIME] = obs[O_TIME]
+    ps[b + EVF_DISTANCE] = obs[O_X]
+    ps[b + EVF_HEIGHT] = obs[O_WHEEL_MIN]
+    ps[b + EVF_AIRSPEED] = obs[O_AIRSPEED]
+    ps[b + EVF_GROUND_SPEED] = obs[O_GROUND_SPEED]
+    ps[b + EVF_CLIMB_RATE] = obs[O_CLIMB_RATE]
 
 
 @njit
@@ -313,25 +311,21 @@ def phases_finished(plan, ps, t):
 
 
 def plan_array(plan: TakeoffPlan):
-    """The packed plan of a :class:`TakeoffPlan`."""
-    import numpy as np
-
-    a = np.zeros(N_PLAN)
-    a[PL_KIND] = KIND_CODES.index(plan.kind)
-    a[PL_GROUND_ROLL_TORQUE] = plan.ground_roll_torque
-    a[PL_TAKEOFF_TORQUE] = plan.takeoff_torque
-    a[PL_OEI_TORQUE] = plan.oei_torque
-    a[PL_LIFTOFF_SPEED] = plan.liftoff_speed
-    a[PL_TOSS] = plan.toss
-    a[PL_V_Y] = plan.v_y
-    a[PL_CDP] = math.nan if plan.cdp_height is None else plan.cdp_height
-    a[PL_END_HEIGHT] = plan.end_height
-    a[PL_FAILURE_AT] = FAILURE_CODES.index(plan.failure_at)
-    a[PL_FAILURE_VALUE] = math.nan if plan.failure_value is None else plan.failure_value
-    a[PL_RECOGNITION] = plan.recognition_time
-    a[PL_HOLD_AFTER_END] = plan.hold_after_end
-    a[PL_LIFTOFF_HEIGHT] = plan.liftoff_height
+    """The packed plan of a :class:`TakeoffPlan` (its fields by name: :data:`PLAN`; the kind
+    and the failure point as their codes, None as NaN)."""
+    a = PLAN.zeros()
+    for name in PLAN.names:
+        value = getattr(plan, name)
+        if name == "kind":
+            value = KIND_CODES.index(value)
+        elif name == "failure_at":
+            value = FAILURE_CODES.index(value)
+        a[PLAN.offset(name)] = math.nan if value is None else value
     return a
+
+
+assert tuple(f.name for f in fields(TakeoffPlan)) == PLAN.names
+assert tuple(f.name for f in fields(Event)) == EVENT_RECORD.names[EVF_TIME:]
 
 
 def events_from_state(ps) -> dict:
@@ -339,8 +333,8 @@ def events_from_state(ps) -> dict:
     out = {}
     for k, name in enumerate(EVENTS):
         b = EV_BASE + EV_SIZE * k
-        if ps[b] != 0.0:
-            out[name] = Event(*(float(ps[b + j]) for j in range(1, EV_SIZE)))
+        if ps[b + EVF_FLAG] != 0.0:
+            out[name] = Event(*(float(ps[b + j]) for j in range(EVF_TIME, EV_SIZE)))
     return out
 
 
@@ -353,16 +347,14 @@ class TakeoffPhases:
     """
 
     def __init__(self, plan: TakeoffPlan, command: Command):
-        import numpy as np
-
-        from mjroll.types import N_CMD, N_OBS
+        from mjroll.layout import COMMAND, OBSERVATION
 
         self.plan = plan
         self.command = command
         self.plan_array = plan_array(plan)
-        self.state = np.zeros(N_PHASE_STATE)
-        self.cmd = np.zeros(N_CMD)
-        self._obs = np.zeros(N_OBS)
+        self.state = PHASE_STATE.zeros()
+        self.cmd = COMMAND.zeros()
+        self._obs = OBSERVATION.zeros()
         py_func(phases_start)(self.plan_array, self.state, self.cmd)
         command_to_dataclass(self.cmd, command)
 
@@ -387,11 +379,11 @@ class TakeoffPhases:
 
     @property
     def lifted_off(self) -> bool:
-        return bool(self.state[EV_BASE + EV_SIZE * E_LIFTOFF] != 0.0)
+        return bool(py_func(has_event)(self.state, E_LIFTOFF))
 
     @property
     def engine_failed(self) -> bool:
-        return bool(self.state[EV_BASE + EV_SIZE * E_ENGINE_FAILURE] != 0.0)
+        return bool(py_func(has_event)(self.state, E_ENGINE_FAILURE))
 
     @property
     def end_time(self) -> float | None:

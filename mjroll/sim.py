@@ -30,11 +30,6 @@ import numpy as np
 
 from mjroll import units
 from mjroll.flight import Flight
-from mjroll.forces import (
-    OUT_DOWNLOAD, OUT_MAIN_A1, OUT_MAIN_B1, OUT_MAIN_KG, OUT_MAIN_POWER, OUT_MAIN_THRUST,
-    OUT_MAIN_VI, OUT_TAIL_POWER,
-)
-from mjroll.frames import aero_rates, euler_from_quat
 from mjroll.metrics import rejected_takeoff_metrics, takeoff_metrics
 from mjroll.phases import TakeoffPhases, TakeoffPlan
 from mjroll.pilots import PilotError, resolve_pilot
@@ -42,49 +37,9 @@ from mjroll.types import Command, Observation
 from mjroll.vehicle import WHEELS, SimulationError, Vehicle
 
 # --------------------------------------------------------------------------- channels
-# History channels: (SI name, output column, factor that divides the SI value, format).
-# Columns carry the unit suffix of the value written.
-HISTORY_CHANNELS = (
-    ("time", "time_s", 1.0, "{:.4f}"),
-    ("x", "distance_ft", units.FT, "{:.3f}"),
-    ("y", "lateral_offset_ft", units.FT, "{:.4f}"),
-    ("cg_height", "cg_height_ft", units.FT, "{:.4f}"),
-    ("ground_speed", "ground_speed_kt", units.KT, "{:.4f}"),
-    ("climb_rate", "climb_rate_fpm", units.FPM, "{:.2f}"),
-    ("roll", "roll_deg", units.DEG, "{:.4f}"),
-    ("pitch", "pitch_deg", units.DEG, "{:.4f}"),
-    ("yaw", "yaw_deg", units.DEG, "{:.4f}"),
-    ("roll_rate", "roll_rate_deg_s", units.DEG, "{:.4f}"),
-    ("pitch_rate", "pitch_rate_deg_s", units.DEG, "{:.4f}"),
-    ("yaw_rate", "yaw_rate_deg_s", units.DEG, "{:.4f}"),
-    *(
-        (f"wheel_height_{w}", f"wheel_height_{w}_ft", units.FT, "{:.4f}")
-        for w in WHEELS
-    ),
-    *((f"tire_load_{w}", f"tire_load_{w}_lbf", units.LBF, "{:.2f}") for w in WHEELS),
-    *((f"strut_stroke_{w}", f"strut_stroke_{w}_in", units.IN, "{:.4f}") for w in WHEELS),
-    ("tow_force", "tow_force_lbf", units.LBF, "{:.2f}"),
-    # flight channels (NaN when the rotors are not modelled: parked, tow)
-    ("tas", "tas_kt", units.KT, "{:.4f}"),
-    ("collective", "collective_deg", units.DEG, "{:.4f}"),
-    ("longitudinal_cyclic", "longitudinal_cyclic_deg", units.DEG, "{:.4f}"),
-    ("lateral_cyclic", "lateral_cyclic_deg", units.DEG, "{:.4f}"),
-    ("pedal", "pedal_deg", units.DEG, "{:.4f}"),
-    ("torque", "torque_pct", 0.01, "{:.3f}"),
-    ("torque_available", "torque_available_pct", 0.01, "{:.3f}"),
-    ("main_rotor_thrust", "main_rotor_thrust_lbf", units.LBF, "{:.1f}"),
-    ("main_rotor_power", "main_rotor_power_shp", units.HP, "{:.1f}"),
-    ("tail_rotor_power", "tail_rotor_power_shp", units.HP, "{:.1f}"),
-    ("ground_effect_factor", "ground_effect_factor", 1.0, "{:.5f}"),
-    ("induced_velocity", "induced_velocity_ft_s", units.FT, "{:.4f}"),
-    ("download", "download_lbf", units.LBF, "{:.1f}"),
-    ("flapping_a1", "flapping_a1_deg", units.DEG, "{:.4f}"),
-    ("flapping_b1", "flapping_b1_deg", units.DEG, "{:.4f}"),
-    ("rotor_speed", "rotor_speed_pct", 0.01, "{:.3f}"),
-)
-HISTORY_NAMES = tuple(c[0] for c in HISTORY_CHANNELS)
-_CH = {name: i for i, name in enumerate(HISTORY_NAMES)}
-assert _CH["tow_force"] == 21 and _CH["rotor_speed"] == 37  # Recorder.record writes by index
+# History channels (SI name, output column, factor that divides the SI value, format): the
+# fields of the declared history row (mjroll.layout.HISTORY), written by mjroll.history.
+from mjroll.history import HISTORY_CHANNELS, HISTORY_NAMES  # noqa: E402
 
 # Summary fields: (SI name, output key, factor dividing the SI value). Fields absent from a
 # run's summary are omitted; string/bool fields are written as they are.
@@ -229,61 +184,51 @@ class RunResult:
 
 # --------------------------------------------------------------------------- recorder
 class Recorder:
-    """Preallocated history buffer, filled every ``every`` steps (no per-step allocation)."""
+    """Preallocated history buffer, filled every ``every`` steps (no per-step allocation).
+
+    Its rows are written by the one writer of the history row (:mod:`mjroll.history`): the
+    compiled loop calls it inside; :meth:`record` calls the same functions' Python bodies."""
 
     def __init__(self, capacity: int, nq: int = 0):
+        from mjroll.layout import HISTORY
         from mjroll.types import PHASE_CODES
 
-        self.buffer = np.full((capacity, len(HISTORY_NAMES)), np.nan)
+        self.buffer = HISTORY.full(np.nan, capacity)
         # phases by code (the compiled loop writes the takeoff phases' codes, PHASE_CODES)
         self.phase_code = np.zeros(capacity)
         self.phase_names = list(PHASE_CODES)
         self.qpos = np.zeros((capacity, nq))
         self.n = 0
 
+    @staticmethod
+    def ground_args(vehicle: Vehicle) -> tuple:
+        """The arguments of :func:`mjroll.history.record_ground` after ``tow_force``."""
+        vk, d = vehicle.kernels(), vehicle.data
+        return (d.sensordata, d.site_xpos, vk.wheel_sites, vk.wheel_radii, vk.touch_adr,
+                vk.arm_qpos, vk.strut_top, vk.strut_bottom, vk.strut_extended)
+
+    @staticmethod
+    def flight_args(flight: Flight) -> tuple:
+        """The arguments of :func:`mjroll.history.record_flight` after ``qvel``."""
+        return (flight.ctl, flight.out, flight.engine.p, flight.engine.s, flight.fs,
+                flight.wind)
+
     def record(self, vehicle: Vehicle, t: float, phase: str, tow_force: float,
                flight: Flight | None = None) -> None:
+        from mjroll._jit import py_func
+        from mjroll.history import record_flight, record_ground
+        from mjroll.types import controls_to_array
+
         if self.n >= len(self.buffer):
             return
         row = self.buffer[self.n]
         d = vehicle.data
-        q = d.qpos
-        v = d.qvel
-        row[0] = t
-        row[1] = q[0]
-        row[2] = q[1]
-        row[3] = q[2]
-        row[4] = math.hypot(v[0], v[1])
-        row[5] = v[2]
-        row[6:9] = euler_from_quat(q[3:7])
-        row[9:12] = aero_rates(v[3:6])
-        row[12:15] = vehicle.wheel_heights()
-        row[15:18] = d.sensordata[vehicle._touch_adr]
-        row[18:21] = vehicle.strut_strokes()
-        row[21] = tow_force
-        self.qpos[self.n] = q
+        py_func(record_ground)(row, float(t), d.qpos, d.qvel, float(tow_force),
+                               *self.ground_args(vehicle))
+        self.qpos[self.n] = d.qpos
         if flight is not None:
-            c = flight.controls
-            out = flight.out
-            e = flight.engine
-            w = flight.wind
-            row[22] = math.sqrt((v[0] - w[0]) ** 2 + (v[1] - w[1]) ** 2 + (v[2] - w[2]) ** 2)
-            row[23] = c.collective
-            row[24] = c.longitudinal
-            row[25] = c.lateral
-            row[26] = c.pedal
-            nr = flight.rotor_speed
-            row[27] = e.power_delivered / (e._p100 * nr)
-            row[28] = e.power_available / (e._p100 * nr)
-            row[29] = out[OUT_MAIN_THRUST]
-            row[30] = out[OUT_MAIN_POWER]
-            row[31] = out[OUT_TAIL_POWER]
-            row[32] = out[OUT_MAIN_KG]
-            row[33] = out[OUT_MAIN_VI]
-            row[34] = out[OUT_DOWNLOAD]
-            row[35] = out[OUT_MAIN_A1]
-            row[36] = out[OUT_MAIN_B1]
-            row[37] = nr
+            controls_to_array(flight.controls, flight.ctl)
+            py_func(record_flight)(row, d.qvel, *self.flight_args(flight))
         if phase not in self.phase_names:
             self.phase_names.append(phase)
         self.phase_code[self.n] = self.phase_names.index(phase)
@@ -588,18 +533,20 @@ class Takeoff(Procedure):
             self.pilot.reset(self.observation, self.command, c)
 
     def fly_setup(self, recorder, every, t0, x0, max_distance) -> None:
-        """Build the packed state and the argument tuple of the compiled loop (once)."""
+        """Build the run state of the compiled loop (:class:`mjroll.loop.RunState`, once)."""
         from mjroll import loop
+        from mjroll.layout import LOOP_FLOATS, LOOP_INTS
 
         veh, fl = self.vehicle, self.flight
         d, m = veh.data, veh.model
-        li, lf = np.zeros(loop.N_LI, dtype=np.int64), np.zeros(loop.N_LF)
+        vk = veh.kernels()
+        li, lf = LOOP_INTS.zeros(), LOOP_FLOATS.zeros()
         li[loop.LI_PILOT_EVERY], li[loop.LI_EVERY] = self.pilot_every, every
-        li[loop.LI_REC_N], li[loop.LI_WARN_TOTAL] = recorder.n, veh._warning_total
+        li[loop.LI_REC_N], li[loop.LI_WARN_TOTAL] = recorder.n, veh.warning_total
         li[loop.LI_EXTERNAL] = 0 if self.kernel is not None else 1
         li[loop.LI_MJ_STEP] = loop.MJ_STEP_ADDRESS
         li[loop.LI_MODEL], li[loop.LI_DATA] = m._address, d._address
-        li[loop.LI_RQ] = veh._root_qpos
+        li[loop.LI_RQ] = vk.root_qpos
         if self.kernel is not None:
             li[loop.LI_PILOT] = loop.pilot_address(self.kernel.step)
             gp, gs = self.kernel.params, self.kernel.state
@@ -608,21 +555,23 @@ class Takeoff(Procedure):
         lf[loop.LF_TIME], lf[loop.LF_T0], lf[loop.LF_DT] = d.time, t0, veh.timestep
         lf[loop.LF_X0], lf[loop.LF_Y0] = self.x0, self.y0
         lf[loop.LF_MAX_DISTANCE] = math.inf if max_distance is None else max_distance
-        from mjroll.vehicle import _GE_BOTTOM, _GE_TOP
-
-        rec = (d.sensordata, d.site_xpos, veh._wheel_site, veh._wheel_radius, veh._touch_adr,
-               veh._arm_qpos, veh._geometry[_GE_TOP], veh._geometry[_GE_BOTTOM],
-               veh.gear.strut_extended_length, fl.ctl, fl.out, fl.engine.p, fl.engine.s,
-               fl.fs, fl.wind)
-        crash = np.array(sorted(veh._crash_geoms), dtype=np.int64)
+        crash = vk.crash_geoms
         self._crash = crash
-        crash_size = m.geom_size[crash].copy()
+        fm = fl.model
         self.li, self.lf = li, lf
-        self._fly_args = (li, lf, (d.qpos, d.qvel, d.geom_xpos, d.geom_xmat, veh._warning_view),
-                          veh._pre_args, veh._post_args, fl.forces_args, fl.observe_args,
-                          self.phases.plan_array, self.phases.state, self.phases.cmd, fl.obs,
-                          fl.ctl, self.ck, self.cs, gp, gs, rec, recorder.buffer,
-                          recorder.phase_code, recorder.qpos, crash, crash_size)
+        self.run_state = loop.RunState(
+            li=li, lf=lf, mj=(d.qpos, d.qvel, d.geom_xpos, d.geom_xmat, vk.warning_view),
+            pre=vk.pre_args, post_rest=vk.post_args, forces=fl.forces_args,
+            observe_rest=fl.observe_args, rec_ground=Recorder.ground_args(veh),
+            rec_flight=Recorder.flight_args(fl), plan=self.phases.plan_array,
+            ps=self.phases.state, cmd=self.phases.cmd, obs=fl.obs, ctl=fl.ctl, ck=self.ck,
+            cs=self.cs, gp=gp, gs=gs, hist=recorder.buffer, hist_phase=recorder.phase_code,
+            hist_qpos=recorder.qpos, crash=crash, crash_size=m.geom_size[crash].copy(),
+            fs=fl.fs, es=fl.engine.s, fm_state=fm.state, fm_controls=fm.controls,
+            fm_scratch=fm.scratch, fm_out=fm.out, brake_command=vk.brake_command,
+            brake_deflection=vk.brake_deflection, peak_tire_loads=vk.peak_tire_loads,
+            peak_strut_strokes=vk.peak_strut_strokes, force_body=vk.force_body,
+            moment_body=vk.moment_body)
 
     def fly(self, recorder, n_steps, every, t0, x0, max_distance, progress, t_max):
         """Fly the takeoff in the compiled loop (:func:`mjroll.loop.fly`) until it ends or
@@ -636,16 +585,16 @@ class Takeoff(Procedure):
 
         if self.abort is not None:      # e.g. no TOSS: nothing to fly
             return "success", self.abort[1], 0
-        if getattr(self, "_fly_args", None) is None:
+        if getattr(self, "run_state", None) is None:
             self.fly_setup(recorder, every, t0, x0, max_distance)
         veh, fl = self.vehicle, self.flight
         d = veh.data
-        li, lf, args = self.li, self.lf, self._fly_args
+        li, lf, rs = self.li, self.lf, self.run_state
         crash = self._crash
         chunk = n_steps if progress is None else max(1, int(round(1.0 / veh.timestep)))
         outcome, reason = "success", None
         while li[loop.LI_STEP] < n_steps:
-            status = loop.fly(min(chunk, n_steps - int(li[loop.LI_STEP])), *args)
+            status = loop.fly(min(chunk, n_steps - int(li[loop.LI_STEP])), rs)
             if status == loop.STATUS_PILOT:
                 obs_to_dataclass(fl.obs, self.observation)
                 command_to_dataclass(self.phases.cmd, self.command)
@@ -664,18 +613,16 @@ class Takeoff(Procedure):
                 self.abort = loop.abort_message(self.cs, self.plan, self.ck)
                 reason = self.abort[1]
             elif status == loop.STATUS_CONTACT:
-                if int(li[loop.LI_CONTACT_GEOM]) == crash.tolist().index(veh._boom_geom):
+                if int(li[loop.LI_CONTACT_GEOM]) == crash.tolist().index(veh.kernels().boom_geom):
                     outcome, reason = "tail_strike", f"the tail boom struck the runway at t = {t:.2f} s"
                 else:
                     outcome, reason = "ground_contact", f"airframe touched the runway at t = {t:.2f} s"
             elif status == loop.STATUS_DISTANCE:
                 reason = f"reached the stop distance {max_distance / units.FT:.0f} ft"
             else:
-                veh._warning_total = int(li[loop.LI_WARN_TOTAL])
-                from mjroll.vehicle import _LAST_WARNING
-
+                veh.warning_total = int(li[loop.LI_WARN_TOTAL])
                 if status == loop.STATUS_WARNING:
-                    err = SimulationError("mujoco_warning", _LAST_WARNING[0] or "MuJoCo warning",
+                    err = SimulationError("mujoco_warning", veh.last_warning() or "MuJoCo warning",
                                           d.time)
                 else:
                     err = SimulationError("non_finite", "non-finite or runaway fuselage state",
@@ -683,7 +630,7 @@ class Takeoff(Procedure):
                 outcome, reason = "diverged", str(err)
             break
         recorder.n = int(li[loop.LI_REC_N])
-        veh._warning_total = int(li[loop.LI_WARN_TOTAL])
+        veh.warning_total = int(li[loop.LI_WARN_TOTAL])
         controls_from_array(fl.ctl, fl.controls)
         obs_to_dataclass(fl.obs, self.observation)
         command_to_dataclass(self.phases.cmd, self.command)
@@ -984,7 +931,8 @@ class Snapshot:
 
     time: float                 # [s] since brake release
     data: object                # mujoco.MjData copy
-    arrays: list
+    arrays: dict                # copies of the run state's carried fields by name
+    #                             (mjroll.loop.CARRIED)
     pilot: object               # a deep copy of a Python pilot (generic path), else None
     steps: int
     rows: list                  # history blocks (start, buffer, phase codes, qpos) to here
@@ -1180,17 +1128,6 @@ class Simulation:
         return RunResult(scenario=self.scenario, history=history, summary=summary)
 
     # ------------------------------------------------------------------ forks
-    def _arrays(self):
-        p, fl, veh = self.procedure, self.flight, self.vehicle
-        m = fl.model
-        arrays = [p.phases.state, p.phases.cmd, fl.obs, fl.ctl, fl.fs, fl.engine.s, m.state,
-                  m.controls, m.scratch, m.out, veh.brake_command, veh._brake_deflection,
-                  veh.peak_tire_loads, veh.peak_strut_strokes, veh._force_body,
-                  veh._moment_body, p.cs, p.li, p.lf]
-        if p.kernel is not None:
-            arrays.append(p.kernel.state)
-        return arrays
-
     def snapshot(self) -> Snapshot:
         """The state now, to :meth:`restore` later (takeoffs only, while running)."""
         import copy
@@ -1204,8 +1141,11 @@ class Simulation:
             self._rows.append((a, rec.buffer[a:n].copy(), rec.phase_code[a:n].copy(),
                                rec.qpos[a:n].copy()))
             self._rows_to = n
+        from mjroll.loop import CARRIED
+
+        rs = p.run_state
         return Snapshot(time=self.time, data=copy.copy(self.vehicle.data),
-                        arrays=[a.copy() for a in self._arrays()],
+                        arrays={name: getattr(rs, name).copy() for name in CARRIED},
                         pilot=None if p.kernel is not None else copy.deepcopy(p.pilot),
                         steps=self.steps, rows=list(self._rows))
 
@@ -1217,8 +1157,8 @@ class Simulation:
 
         veh, p = self.vehicle, self.procedure
         mujoco.mj_copyData(veh.data, veh.model, snap.data)
-        for dst, src in zip(self._arrays(), snap.arrays):
-            np.copyto(dst, src)
+        for name, saved in snap.arrays.items():
+            np.copyto(getattr(p.run_state, name), saved)
         if snap.pilot is not None:
             p.pilot = copy.deepcopy(snap.pilot)
         self.steps = snap.steps
@@ -1288,8 +1228,8 @@ def _set_ground_speed(vehicle: Vehicle, speed: float) -> None:
     """Give the aircraft a ground speed [m/s] along the runway with its wheels rolling."""
     d = vehicle.data
     d.qvel[0] = speed
-    for k in range(3):
-        d.qvel[vehicle._wheel_dof[k]] = -speed / vehicle.gear.tire_radius[k]
+    for k, dof in enumerate(vehicle.wheel_dofs):
+        d.qvel[dof] = -speed / vehicle.gear.tire_radius[k]
 
 
 def _ground_summary(vehicle: Vehicle, history: dict, peak: np.ndarray) -> dict:

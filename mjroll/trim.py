@@ -44,6 +44,7 @@ from mjroll.forces import (
     ST_R22, ST_RHO, ST_U, ST_V, ST_W, ST_Z, AircraftData, ForceModel,
 )
 from mjroll.frames import quat_from_euler, quat_to_matrix
+from mjroll.layout import FORCE_OUT
 
 OGE_HEIGHT = 1.0e4
 """[m] wheel height used for 'out of ground effect' (K_G = 1 to 1e-7)."""
@@ -78,7 +79,9 @@ class TrimResult:
     residual : float
         Largest scaled residual [-].
     diagnostics : dict
-        Copy of the force-model outputs at the trim (thrust, inflow, flapping, ...).
+        The force-model outputs at the trim by their names in
+        :data:`mjroll.layout.FORCE_OUT` (``main_thrust`` [N], ``main_power`` [W], ``main_a1``
+        [rad], ...; three-vectors ``force``, ``moment``, ``main_moment`` as arrays).
     """
 
     trimmed: bool
@@ -144,7 +147,9 @@ class Trimmer:
         st[ST_OMEGA_TAIL] = self.data.tail_rotor.omega_nominal
 
     # ------------------------------------------------------------------ residual
-    def _set_state(self, x, airspeed, climb_rate, wheel_height):
+    def set_state(self, x, airspeed, climb_rate, wheel_height):
+        """Write the force model's state and controls for the unknowns ``x`` (collective, B1,
+        A1, pedal, pitch, roll [rad]) at the trim condition; returns R (body -> world)."""
         m = self.model
         st, c = m.state, m.controls
         c[CT_COLLECTIVE], c[CT_LONGITUDINAL], c[CT_LATERAL], c[CT_PEDAL] = x[0], x[1], x[2], x[3]
@@ -162,7 +167,7 @@ class Trimmer:
 
     def residual(self, x, airspeed, climb_rate, wheel_height):
         """Scaled force and moment residual (6,) at unknowns ``x``."""
-        rot = self._set_state(x, airspeed, climb_rate, wheel_height)
+        rot = self.set_state(x, airspeed, climb_rate, wheel_height)
         out = self.model.evaluate()
         g_body = rot.T @ np.array([0.0, 0.0, -self.weight])
         r = np.empty(6)
@@ -203,10 +208,7 @@ class Trimmer:
         self.engine.reset()
         self.engine.step(0.0, p_main, p_tail)
         p_req = self.engine.power_required
-        from mjroll import forces as _f
-        diag = {name.lower()[4:]: float(out[getattr(_f, name)]) for name in dir(_f)
-                if name.startswith("OUT_") and name not in ("OUT_SIZE_TOTAL",)
-                and isinstance(getattr(_f, name), int) and getattr(_f, name) < len(out)}
+        diag = FORCE_OUT.as_dict(out)   # by the declared names (mjroll.layout.FORCE_OUT)
         return TrimResult(
             trimmed=res < TRIM_TOLERANCE, collective=float(x[0]), longitudinal_cyclic=float(x[1]),
             lateral_cyclic=float(x[2]), pedal=float(x[3]), pitch=float(x[4]), roll=float(x[5]),

@@ -13,7 +13,7 @@ right wing down, pitch nose up, yaw nose right > 0); rates are the Euler-sense b
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Protocol
 
 
@@ -112,39 +112,40 @@ class Pilot(Protocol):
 
 # ------------------------------------------------------------------ array layouts
 # The compiled simulation loop (mjroll.loop) keeps the observation, the command and the
-# controls in float arrays with these indices; a compiled pilot (a kernel, e.g.
-# controllers.paper_kernel) reads and writes them by index. The dataclasses above are what a
-# Python pilot sees: the loop copies between the two (obs_to_dataclass, ...).
+# controls in float arrays declared in mjroll.layout (OBSERVATION, COMMAND, CONTROLS); a
+# compiled pilot (a kernel, e.g. controllers.paper_kernel) reads and writes them by the
+# constants below (O_*, C_*, K_*, N_*), which are derived from those declarations. The
+# dataclasses above are what a Python pilot sees: the loop copies between the two
+# (obs_to_dataclass, ...).
+from mjroll.layout import COMMAND, CONTROLS, OBSERVATION  # noqa: E402
 
-OBS_FIELDS = ("time", "dt", "x", "y", "tas", "airspeed", "ground_speed", "climb_rate",
-              "longitudinal_accel", "roll", "pitch", "yaw", "roll_rate", "pitch_rate",
-              "yaw_rate", "lateral_speed", "wheel_height_main", "wheel_height_tail",
-              "wheel_height_min", "on_ground", "disc_tilt", "weight_on_wheels", "torque",
-              "torque_available", "rotor_speed")
+globals().update(OBSERVATION.constants())
+globals().update(COMMAND.constants())
+globals().update(CONTROLS.constants())
+
+OBS_FIELDS = OBSERVATION.names
 """Observation fields, in the order of the observation array (``on_ground`` as 0.0/1.0)."""
-(O_TIME, O_DT, O_X, O_Y, O_TAS, O_AIRSPEED, O_GROUND_SPEED, O_CLIMB_RATE, O_ACCEL, O_ROLL,
- O_PITCH, O_YAW, O_ROLL_RATE, O_PITCH_RATE, O_YAW_RATE, O_LATERAL_SPEED, O_WHEEL_MAIN,
- O_WHEEL_TAIL, O_WHEEL_MIN, O_ON_GROUND, O_DISC_TILT, O_WEIGHT_ON_WHEELS, O_TORQUE,
- O_TORQUE_AVAILABLE, O_ROTOR_SPEED) = range(25)
-N_OBS = 25
+CMD_FIELDS = COMMAND.names
+CONTROL_FIELDS = CONTROLS.names
 
 PHASE_CODES = ("ground_roll", "aeo_climb", "oei", "reject")
 """Command phases by code (``cmd[C_PHASE]``)."""
-PH_GROUND_ROLL, PH_AEO_CLIMB, PH_OEI, PH_REJECT = range(4)
-CMD_FIELDS = ("phase", "torque", "speed", "speed_rate", "schedule", "oei", "hold",
-              "liftoff_speed", "toss")
-(C_PHASE, C_TORQUE, C_SPEED, C_SPEED_RATE, C_SCHEDULE, C_OEI, C_HOLD, C_LIFTOFF_SPEED,
- C_TOSS) = range(9)
-N_CMD = 9
+PH_GROUND_ROLL, PH_AEO_CLIMB, PH_OEI, PH_REJECT = (PHASE_CODES.index(p) for p in PHASE_CODES)
 
-CONTROL_FIELDS = ("collective", "longitudinal", "lateral", "pedal", "brake")
-K_COLLECTIVE, K_LONGITUDINAL, K_LATERAL, K_PEDAL, K_BRAKE = range(5)
-N_CONTROLS = 5
+
+# the dataclasses and the arrays have the same fields in the same order (one declaration)
+assert tuple(f.name for f in fields(Observation)) == OBS_FIELDS
+assert tuple(f.name for f in fields(Command)) == CMD_FIELDS
+assert tuple(f.name for f in fields(Controls)) == CONTROL_FIELDS
+_OBS_ITEMS = tuple(enumerate(OBS_FIELDS))
+_CMD_FLOATS = tuple((COMMAND.offset(n), n) for n in CMD_FIELDS
+                    if n not in ("phase", "oei", "hold"))
+_CONTROL_ITEMS = tuple((CONTROLS.offset(n), n) for n in CONTROL_FIELDS)
 
 
 def obs_to_dataclass(arr, obs: Observation) -> None:
     """Copy an observation array into an :class:`Observation` (for a Python pilot)."""
-    for i, name in enumerate(OBS_FIELDS):
+    for i, name in _OBS_ITEMS:
         setattr(obs, name, float(arr[i]))
     obs.on_ground = bool(arr[O_ON_GROUND] > 0.5)
 
@@ -152,22 +153,18 @@ def obs_to_dataclass(arr, obs: Observation) -> None:
 def command_to_dataclass(arr, cmd: Command) -> None:
     """Copy a command array into a :class:`Command`."""
     cmd.phase = PHASE_CODES[int(arr[C_PHASE])]
-    cmd.torque, cmd.speed, cmd.speed_rate = float(arr[C_TORQUE]), float(arr[C_SPEED]), float(
-        arr[C_SPEED_RATE])
-    cmd.schedule = float(arr[C_SCHEDULE])
+    for i, name in _CMD_FLOATS:
+        setattr(cmd, name, float(arr[i]))
     cmd.oei, cmd.hold = bool(arr[C_OEI] > 0.5), bool(arr[C_HOLD] > 0.5)
-    cmd.liftoff_speed, cmd.toss = float(arr[C_LIFTOFF_SPEED]), float(arr[C_TOSS])
 
 
 def controls_to_array(controls: Controls, arr) -> None:
     """Copy :class:`Controls` into a controls array."""
-    arr[K_COLLECTIVE], arr[K_LONGITUDINAL] = controls.collective, controls.longitudinal
-    arr[K_LATERAL], arr[K_PEDAL], arr[K_BRAKE] = controls.lateral, controls.pedal, controls.brake
+    for i, name in _CONTROL_ITEMS:
+        arr[i] = getattr(controls, name)
 
 
 def controls_from_array(arr, controls: Controls) -> None:
     """Copy a controls array into :class:`Controls`."""
-    controls.collective, controls.longitudinal = float(arr[K_COLLECTIVE]), float(
-        arr[K_LONGITUDINAL])
-    controls.lateral, controls.pedal = float(arr[K_LATERAL]), float(arr[K_PEDAL])
-    controls.brake = float(arr[K_BRAKE])
+    for i, name in _CONTROL_ITEMS:
+        setattr(controls, name, float(arr[i]))

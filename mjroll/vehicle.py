@@ -19,7 +19,7 @@ Wrenches: :meth:`apply_at_site` accumulates body-frame force and moment at a fus
 fuselage body origin, i.e. the CG), then clears the accumulator. The forces are held over the
 four RK4 stages (zero-order hold at the simulation step).
 
-Gear: each step, before ``mj_step``, one compiled kernel (:func:`_pre_step`) turns the gear
+Gear: each step, before ``mj_step``, one compiled kernel (:func:`pre_step`) turns the gear
 laws of :mod:`mjroll.gear` into MuJoCo parameters, from ``qpos``/``qvel`` directly:
 
 * Shock struts act on the trailing-arm hinges. From the arm angle theta the kernel computes
@@ -64,6 +64,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
+from typing import NamedTuple
 from pathlib import Path
 
 import mujoco
@@ -72,10 +73,12 @@ import numpy as np
 from mjroll import gear as gear_laws
 from mjroll.gear import (brake_force, brake_torque, orifice_coefficient, strut_gas_force,
                           strut_gas_stiffness)
-from mjroll._jit import njit
+from mjroll._jit import njit, py_func
 from mjroll.frames import euler_from_quat, quat_to_matrix, rotation_entries
+from mjroll.layout import GEAR_GEOMETRY, GEAR_INDEX, GEAR_PARAMS, STRUT_PARAMS
+from mjroll.layout import WHEELS as LAYOUT_WHEELS
 
-WHEELS = ("left", "right", "tail")
+WHEELS = LAYOUT_WHEELS
 """Wheel names, in the order of every per-wheel array returned by :class:`Vehicle`."""
 
 FUSELAGE_SITES = (
@@ -244,24 +247,17 @@ class GearGeometry:
     unsprung_mass: float  # [kg]
 
 
-# Packed buffers of the gear kernel (one array each, so a step passes few arguments).
-# Per-strut parameter rows (strut_params[k, column]):
-(_SP_AREA, _SP_VOLUME, _SP_PRELOAD, _SP_EXPONENT, _SP_COMPRESSION, _SP_REBOUND, _SP_SEAL,
- _SP_STROKE, _SP_RELIEF, _SP_BEARING, _SP_EXTENDED) = range(11)
-_SP_SIZE = 11
-# Index rows (index[row, k], k over WHEELS): MuJoCo addresses of the gear.
-(_IX_ARM_QPOS, _IX_ARM_DOF, _IX_ARM_JNT, _IX_ARM_BODY, _IX_WHEEL_DOF, _IX_TOUCH,
- _IX_WHEEL_SITE) = range(7)
-_IX_SIZE = 7
-# Geometry rows (geometry[row, k, xyz]) [m]: strut top relative to the arm hinge (hinge
-# parent frame), strut bottom (arm frame), arm hinge in the fuselage frame, arm centre of
-# mass (arm frame), wheel centre (arm frame).
-_GE_TOP, _GE_BOTTOM, _GE_PIVOT, _GE_ARM_COM, _GE_WHEEL = range(5)
-_GE_SIZE = 5
-# Scalar parameters (params[entry]); the runway friction is written by set_runway_friction.
-(_PA_AMBIENT, _PA_ROLLING, _PA_EPS, _PA_DT, _PA_BRAKE_TORQUE, _PA_ANTISKID, _PA_FORE_AFT_K,
- _PA_FORE_AFT_C, _PA_RUNWAY_MU) = range(9)
-_PA_SIZE = 9
+# Packed buffers of the gear kernel (one array each, so a step passes few arguments), declared
+# in mjroll.layout: per-strut parameter rows (strut_params[k, _SP_*], STRUT_PARAMS); index rows
+# (index[_IX_*, k], k over WHEELS: MuJoCo addresses of the gear, GEAR_INDEX); geometry rows
+# (geometry[_GE_*, k, xyz] [m]: strut top relative to the arm hinge (hinge parent frame),
+# strut bottom (arm frame), arm hinge in the fuselage frame, arm centre of mass (arm frame),
+# wheel centre (arm frame), GEAR_GEOMETRY); scalar parameters (params[_PA_*], GEAR_PARAMS;
+# the runway friction is written by set_runway_friction).
+globals().update(STRUT_PARAMS.constants())
+globals().update(GEAR_INDEX.constants())
+globals().update(GEAR_GEOMETRY.constants())
+globals().update(GEAR_PARAMS.constants())
 
 
 @njit(cache=True)
@@ -284,6 +280,22 @@ def strut_kinematics(theta, top, bottom):
     d1 = -(dx * drx + dz * drz) / length
     d2 = (drx * drx + drz * drz + dx * rbx + dz * rbz - d1 * d1) / length
     return length, d1, d2
+
+
+@njit(cache=True)
+def strut_stroke(theta, top, bottom, extended):
+    """Strut compression from full extension [m] (0 = topped out) at the arm angle ``theta``
+    [rad]: the extended length ``extended`` [m] less :func:`strut_kinematics`' length."""
+    return extended - strut_kinematics(theta, top, bottom)[0]
+
+
+@njit(cache=True)
+def wheel_height(site_xpos, site, radius):
+    """Height above the runway (z = 0) of the lowest point of an undeformed tyre [m] (< 0:
+    the tyre is deflected by that much): the wheel centre's height (MuJoCo site ``site`` in
+    ``site_xpos``) less the tyre radius ``radius`` [m]. The one wheel-height formula of mjroll
+    (the pilot's view, the history, the summaries)."""
+    return site_xpos[site, 2] - radius
 
 
 @njit(cache=True)
@@ -390,7 +402,7 @@ def _gear_update(qpos, qvel, rq, rv, sensordata, site_xpos, qfrc, xfrc, jnt_stif
 
 
 @njit(cache=True)
-def _pre_step(qpos, rq, force_acc, moment_acc, xfrc_fuselage, qvel, rv, sensordata, site_xpos,
+def pre_step(qpos, rq, force_acc, moment_acc, xfrc_fuselage, qvel, rv, sensordata, site_xpos,
               qfrc, xfrc, jnt_stiffness, qpos_spring, dof_damping, dof_dampingpoly,
               dof_frictionloss, index, geometry, strut_params, wheel_radius, params,
               brake_command, brake_deflection):
@@ -414,7 +426,7 @@ def _pre_step(qpos, rq, force_acc, moment_acc, xfrc_fuselage, qvel, rv, sensorda
 
 
 @njit(cache=True)
-def _post_step(warning_number, total, qpos, rq, qvel, rv, sensordata, index, geometry,
+def post_step(warning_number, total, qpos, rq, qvel, rv, sensordata, index, geometry,
                strut_params, peak, peak_stroke):
     """(code, new warning total): code 0 fine, 1 a new MuJoCo warning, 2 non-finite state.
     Also raises ``peak`` to the tyre loads and ``peak_stroke`` to the strut strokes of this
@@ -424,9 +436,8 @@ def _post_step(warning_number, total, qpos, rq, qvel, rv, sensordata, index, geo
         if load > peak[k]:
             peak[k] = load
     for k in range(strut_params.shape[0]):
-        length, d1, d2 = strut_kinematics(qpos[index[_IX_ARM_QPOS, k]], geometry[_GE_TOP, k],
-                                          geometry[_GE_BOTTOM, k])
-        stroke = strut_params[k, _SP_EXTENDED] - length
+        stroke = strut_stroke(qpos[index[_IX_ARM_QPOS, k]], geometry[_GE_TOP, k],
+                              geometry[_GE_BOTTOM, k], strut_params[k, _SP_EXTENDED])
         if stroke > peak_stroke[k]:
             peak_stroke[k] = stroke
     t = 0
@@ -439,6 +450,35 @@ def _post_step(warning_number, total, qpos, rq, qvel, rv, sensordata, index, geo
     if not (math.isfinite(z) and math.isfinite(vx) and abs(z) < 1e5 and abs(vx) < 1e4):
         return 2, t
     return 0, t
+
+
+class VehicleKernels(NamedTuple):
+    """What the compiled loop (:mod:`mjroll.loop`) needs of a :class:`Vehicle`, by name:
+    the argument tuples of :func:`pre_step` and :func:`post_step` (after the warning counters),
+    MuJoCo's warning counters, the addresses and geometry of the wheels, tyres and struts, the
+    airframe's crash capsules, and the arrays a step carries to the next (brakes, peaks,
+    accumulated wrench)."""
+
+    pre_args: tuple
+    post_args: tuple
+    warning_view: np.ndarray
+    root_qpos: int
+    root_dof: int
+    wheel_sites: np.ndarray
+    wheel_radii: np.ndarray
+    touch_adr: np.ndarray
+    arm_qpos: np.ndarray
+    strut_top: np.ndarray
+    strut_bottom: np.ndarray
+    strut_extended: np.ndarray
+    crash_geoms: np.ndarray     # sorted geom ids of the belly and tail boom capsules
+    boom_geom: int
+    brake_command: np.ndarray
+    brake_deflection: np.ndarray
+    peak_tire_loads: np.ndarray
+    peak_strut_strokes: np.ndarray
+    force_body: np.ndarray
+    moment_body: np.ndarray
 
 
 class Vehicle:
@@ -634,6 +674,40 @@ class Vehicle:
                            self.peak_tire_loads, self.peak_strut_strokes)
         self.reset()
 
+    def kernels(self) -> VehicleKernels:
+        """The named arrays and addresses of :class:`VehicleKernels` (views, not copies)."""
+        return VehicleKernels(
+            pre_args=self._pre_args, post_args=self._post_args,
+            warning_view=self._warning_view, root_qpos=self._root_qpos,
+            root_dof=self._root_dof, wheel_sites=self._wheel_site,
+            wheel_radii=self._wheel_radius, touch_adr=self._touch_adr, arm_qpos=self._arm_qpos,
+            strut_top=self._geometry[_GE_TOP], strut_bottom=self._geometry[_GE_BOTTOM],
+            strut_extended=self.gear.strut_extended_length,
+            crash_geoms=np.array(sorted(self._crash_geoms), dtype=np.int64),
+            boom_geom=self._boom_geom, brake_command=self.brake_command,
+            brake_deflection=self._brake_deflection, peak_tire_loads=self.peak_tire_loads,
+            peak_strut_strokes=self.peak_strut_strokes, force_body=self._force_body,
+            moment_body=self._moment_body)
+
+    @property
+    def warning_total(self) -> int:
+        """MuJoCo warnings counted so far (a new one is a :class:`SimulationError`)."""
+        return self._warning_total
+
+    @warning_total.setter
+    def warning_total(self, value: int) -> None:
+        self._warning_total = int(value)
+
+    @property
+    def wheel_dofs(self) -> np.ndarray:
+        """MuJoCo dof addresses of the wheel spin joints, :data:`WHEELS` order."""
+        return self._wheel_dof.copy()
+
+    @staticmethod
+    def last_warning() -> str:
+        """The text of MuJoCo's last warning ("" before any)."""
+        return _LAST_WARNING[0]
+
     def _strut_geometry(self, arm_joints):
         """Per strut: the top site relative to the arm hinge (hinge parent frame) and the
         bottom site in the arm frame, for :func:`strut_kinematics`; checks that the MJCF
@@ -805,7 +879,10 @@ class Vehicle:
     def wheel_heights(self) -> np.ndarray:
         """Height of each undeformed tyre's lowest point above the runway [m] (< 0: the tyre
         is deflected by that much)."""
-        return self.data.site_xpos[self._wheel_site, 2] - self._wheel_radius
+        f = py_func(wheel_height)
+        sx = self.data.site_xpos
+        return np.array([f(sx, self._wheel_site[k], self._wheel_radius[k])
+                         for k in range(len(WHEELS))])
 
     def tire_loads(self) -> np.ndarray:
         """Tyre normal loads [N], from the touch sensors."""
@@ -819,9 +896,9 @@ class Vehicle:
         """Strut compression from full extension [m] (0 = topped out), from qpos."""
         out = np.zeros(3)
         for k in range(3):
-            length = strut_kinematics(self.data.qpos[self._arm_qpos[k]],
-                                      self._geometry[_GE_TOP, k], self._geometry[_GE_BOTTOM, k])[0]
-            out[k] = self.gear.strut_extended_length[k] - length
+            out[k] = strut_stroke(self.data.qpos[self._arm_qpos[k]], self._geometry[_GE_TOP, k],
+                                  self._geometry[_GE_BOTTOM, k],
+                                  self.gear.strut_extended_length[k])
         return out
 
     def strut_rates(self) -> np.ndarray:
@@ -1016,10 +1093,10 @@ class Vehicle:
         non-finite state.
 
         The wrench flush (body -> world with R(q) from qpos) and the gear update are one
-        compiled kernel, :func:`_pre_step`; the check after the step is another."""
-        _pre_step(*self._pre_args)
+        compiled kernel, :func:`pre_step`; the check after the step is another."""
+        pre_step(*self._pre_args)
         mujoco.mj_step(self.model, self.data)
-        code, total = _post_step(self._warning_view, self._warning_total, *self._post_args)
+        code, total = post_step(self._warning_view, self._warning_total, *self._post_args)
         if code:
             d = self.data
             self._warning_total = int(total)

@@ -1,0 +1,102 @@
+"""The history row's one writer: the channels of :data:`mjroll.layout.HISTORY`.
+
+:func:`record_ground` writes the channels every procedure has (position, speeds, attitude,
+rates, wheels, tyres, struts, tow force), :func:`record_flight` those of a flying aircraft
+(airspeed, controls, torque gauge, rotor outputs, rotor speed; NaN otherwise), and
+:func:`record_row` both. They are numba kernels: the compiled takeoff loop
+(:func:`mjroll.loop.fly`) calls them inside, and :class:`mjroll.sim.Recorder` calls the same
+functions' plain-Python bodies (the first row of every run, the rows of the procedures that
+the compiled loop does not fly), so a history never mixes two writers.
+
+Every formula is the one the rest of mjroll uses: the attitude
+(:func:`mjroll.frames.euler_angles`), the wheel height (:func:`mjroll.vehicle.wheel_height`),
+the strut stroke (:func:`mjroll.vehicle.strut_stroke`), the torque gauge
+(:func:`mjroll.engine.torque_gauge`).
+"""
+
+from __future__ import annotations
+
+import math
+
+from mjroll._jit import njit
+from mjroll.engine import torque_gauge
+from mjroll.flight import FS_NR
+from mjroll.forces import (
+    OUT_DOWNLOAD, OUT_MAIN_A1, OUT_MAIN_B1, OUT_MAIN_KG, OUT_MAIN_POWER, OUT_MAIN_THRUST,
+    OUT_MAIN_VI, OUT_TAIL_POWER,
+)
+from mjroll.frames import euler_angles
+from mjroll.layout import HISTORY
+from mjroll.types import K_COLLECTIVE, K_LATERAL, K_LONGITUDINAL, K_PEDAL
+from mjroll.vehicle import strut_stroke, wheel_height
+
+globals().update(HISTORY.constants())
+
+HISTORY_CHANNELS = tuple((f.name, f.meta["column"], f.meta["factor"], f.meta["format"])
+                         for f in HISTORY.fields)
+"""History channels: (SI name, output column, factor that divides the SI value, format).
+Columns carry the unit suffix of the value written (derived from :data:`~mjroll.layout.HISTORY`)."""
+HISTORY_NAMES = HISTORY.names
+
+
+@njit
+def record_ground(row, t, qpos, qvel, tow_force, sensordata, site_xpos, wheel_site, radii,
+                  touch, arm_qpos, strut_top, strut_bottom, strut_extended):
+    """The channels every procedure has, from MuJoCo's state (``qpos``/``qvel`` of the free
+    joint at address 0, the wheel sites, the touch sensors and the trailing arms)."""
+    row[H_TIME] = t
+    row[H_X] = qpos[0]
+    row[H_Y] = qpos[1]
+    row[H_CG_HEIGHT] = qpos[2]
+    row[H_GROUND_SPEED] = math.hypot(qvel[0], qvel[1])
+    row[H_CLIMB_RATE] = qvel[2]
+    roll, pitch, yaw = euler_angles(qpos, 3)
+    row[H_ROLL] = roll
+    row[H_PITCH] = pitch
+    row[H_YAW] = yaw
+    # aerospace rates: the y-left, z-up body rates have the opposite sign of q and r
+    row[H_ROLL_RATE] = qvel[3]
+    row[H_PITCH_RATE] = -qvel[4]
+    row[H_YAW_RATE] = -qvel[5]
+    for k in range(wheel_site.shape[0]):
+        row[H_WHEEL_HEIGHT_LEFT + k] = wheel_height(site_xpos, wheel_site[k], radii[k])
+        row[H_TIRE_LOAD_LEFT + k] = sensordata[touch[k]]
+        row[H_STRUT_STROKE_LEFT + k] = strut_stroke(qpos[arm_qpos[k]], strut_top[k],
+                                                    strut_bottom[k], strut_extended[k])
+    row[H_TOW_FORCE] = tow_force
+
+
+@njit
+def record_flight(row, qvel, ctl, out, ep, es, fs, wind):
+    """The channels of a flying aircraft: true airspeed, controls, the torque gauge, the
+    force model's rotor outputs and the rotor speed."""
+    nr = fs[FS_NR]
+    ax, ay, az = qvel[0] - wind[0], qvel[1] - wind[1], qvel[2] - wind[2]
+    row[H_TAS] = math.sqrt(ax ** 2 + ay ** 2 + az ** 2)
+    row[H_COLLECTIVE] = ctl[K_COLLECTIVE]
+    row[H_LONGITUDINAL_CYCLIC] = ctl[K_LONGITUDINAL]
+    row[H_LATERAL_CYCLIC] = ctl[K_LATERAL]
+    row[H_PEDAL] = ctl[K_PEDAL]
+    torque, available = torque_gauge(ep, es, nr)
+    row[H_TORQUE] = torque
+    row[H_TORQUE_AVAILABLE] = available
+    row[H_MAIN_ROTOR_THRUST] = out[OUT_MAIN_THRUST]
+    row[H_MAIN_ROTOR_POWER] = out[OUT_MAIN_POWER]
+    row[H_TAIL_ROTOR_POWER] = out[OUT_TAIL_POWER]
+    row[H_GROUND_EFFECT_FACTOR] = out[OUT_MAIN_KG]
+    row[H_INDUCED_VELOCITY] = out[OUT_MAIN_VI]
+    row[H_DOWNLOAD] = out[OUT_DOWNLOAD]
+    row[H_FLAPPING_A1] = out[OUT_MAIN_A1]
+    row[H_FLAPPING_B1] = out[OUT_MAIN_B1]
+    row[H_ROTOR_SPEED] = nr
+
+
+@njit
+def record_row(row, t, qpos, qvel, tow_force, ground, flight):
+    """One history row of a flying run: :func:`record_ground` with the arguments ``ground``
+    after ``tow_force``, then :func:`record_flight` with ``flight`` after ``qvel``."""
+    record_ground(row, t, qpos, qvel, tow_force, *ground)
+    record_flight(row, qvel, *flight)
+
+
+__all__ = ["HISTORY_CHANNELS", "HISTORY_NAMES", "record_ground", "record_flight", "record_row"]
