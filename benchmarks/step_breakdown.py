@@ -39,7 +39,8 @@ from mjroll.config import builtin_scenario_path, load_scenario
 from mjroll.engine import engine_step  # noqa: F401  (documented: inside flight_forces)
 from mjroll.flight import flight_forces, flight_observe
 from mjroll.phases import phases_update
-from mjroll.vehicle import _post_step, _pre_step
+from mjroll.history import record_row
+from mjroll.vehicle import post_step, pre_step
 
 from _benchutil import load_average, machine_line
 
@@ -53,13 +54,13 @@ def _t_forces(n, forces):
 @njit
 def _t_pre(n, pre):
     for _ in range(n):
-        _pre_step(*pre)
+        pre_step(*pre)
 
 
 @njit
 def _t_post(n, warning_number, total, post_rest):
     for _ in range(n):
-        _post_step(warning_number, total, *post_rest)
+        post_step(warning_number, total, *post_rest)
 
 
 @njit
@@ -90,7 +91,7 @@ def _t_pilot(n, fn, gp, gs, obs, cmd, ctl):
 @njit
 def _t_record(n, row, t, qpos, qvel, rec):
     for _ in range(n):
-        loop.record_row(row, t, qpos, qvel, *rec)
+        record_row(row, t, qpos, qvel, 0.0, rec[0], rec[1])
 
 
 @njit
@@ -110,8 +111,14 @@ def items_at(scenario, t_pause, calls):
     s = sim.Simulation(scenario)
     s.advance(until=t_pause)
     p = s.procedure
-    (li, lf, mj, pre, post_rest, forces, observe_rest, plan, ps, cmd, obs, ctl, ck, cs, gp,
-     gs, rec, hist, hist_phase, hist_qpos, crash, crash_size) = p._fly_args
+    rs = p.run_state
+    li, lf, mj, pre, post_rest, forces, observe_rest = (rs.li, rs.lf, rs.mj, rs.pre,
+                                                        rs.post_rest, rs.forces, rs.observe_rest)
+    plan, ps, cmd, obs, ctl, ck, cs, gp, gs = (rs.plan, rs.ps, rs.cmd, rs.obs, rs.ctl, rs.ck,
+                                               rs.cs, rs.gp, rs.gs)
+    hist, crash, crash_size = rs.hist, rs.crash, rs.crash_size
+    rec = (rs.rec_ground, rs.rec_flight)
+    sensordata, touch = rs.rec_ground[0], rs.rec_ground[4]
     qpos, qvel, geom_xpos, geom_xmat, warning_number = mj
     m, d = s.vehicle.model, s.vehicle.data
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS | mujoco.mjtState.mjSTATE_XFRC_APPLIED
@@ -154,9 +161,9 @@ def items_at(scenario, t_pause, calls):
             _t_pilot, n_total, li[loop.LI_PILOT], gp, gs, obs, cmd, ctl)
         gs[:] = gs0
     plan0, ps0, ck0, cs0 = plan.copy(), ps.copy(), ck.copy(), cs.copy()
-    _t_phases_checks(1, plan, ps, obs, cmd, ck, cs, t, rec[0], rec[4])
+    _t_phases_checks(1, plan, ps, obs, cmd, ck, cs, t, sensordata, touch)
     out["phase logic and Category A checks"] = _cpu(_t_phases_checks, n_total, plan, ps, obs,
-                                                    cmd, ck, cs, t, rec[0], rec[4])
+                                                    cmd, ck, cs, t, sensordata, touch)
     plan[:], ps[:], ck[:], cs[:] = plan0, ps0, ck0, cs0
     every = int(li[loop.LI_EVERY])
     out[f"history row (every {every} steps)"] = _cpu(

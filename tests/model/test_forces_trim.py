@@ -279,3 +279,32 @@ def test_ground_effect_thrust_does_not_depend_on_the_time_step():
     thrust_fine = np.interp(t, fine["time"], fine["main_rotor_thrust"])
     rel = np.abs(coarse["main_rotor_thrust"][1:] / thrust_fine - 1.0)
     assert np.max(rel) < 0.005
+
+
+def test_trim_diagnostics_are_the_force_models_outputs_by_name(trimmer):
+    """``TrimResult.diagnostics`` (issue 18: ``power`` 45 kW beside ``main_power`` 1.1 MW,
+    ``size`` -358: the rotor kernel's own OUT_* indices leaked into the names) against
+    independent quantities of the 61-kt level trim: the powers the result reports, the
+    vertical balance of thrust, download and weight in level flight, and the airspeed."""
+    res = trimmer.trim(61.0 * KT)
+    assert res.trimmed
+    d = res.diagnostics
+    # names are the declared outputs only: nothing from the rotor kernel's layout
+    for leaked in ("power", "size", "t", "fx", "lambda_i", "vi", "kg", "a1"):
+        assert leaked not in d, leaked
+    assert d["main_power"] == res.main_rotor_power
+    assert d["tail_power"] == res.tail_rotor_power
+    # total power: the rotors' shaft powers through the transmission, plus the accessories
+    eng = trimmer.data.engine
+    assert res.power_required == pytest.approx(
+        (d["main_power"] + d["tail_power"]) / eng.transmission_efficiency
+        + eng.accessory_power, rel=1e-12)
+    assert d["airspeed"] == pytest.approx(61.0 * KT, rel=1e-9)
+    # level trim: the total force balances the weight, so it is the weight, upward in the
+    # world, and the thrust is close to the weight plus the download (within the drag and the
+    # shaft and flapping tilts, a few per cent)
+    assert np.linalg.norm(d["force"]) == pytest.approx(trimmer.weight, rel=1e-6)
+    assert d["main_thrust"] == pytest.approx(trimmer.weight + d["download"], rel=0.05)
+    assert 0.0 < d["main_kg"] <= 1.0 and 0.0 < d["main_vi"] < 20.0
+    assert abs(d["main_a1"]) < np.radians(10.0) and abs(d["main_b1"]) < np.radians(10.0)
+    assert d["hub_height"] > 1e3      # out of ground effect (OGE_HEIGHT)

@@ -104,24 +104,52 @@ def test_a_python_pilot_forks_too(monkeypatch):
 
 
 @pytest.mark.parametrize("until", [20.0, 50.0, 62.0])
-def test_the_compiled_history_row_is_the_python_recorders(until):
-    """The compiled loop writes its history rows with ``loop.record_row``; the first row and
-    the non-flying procedures use ``Recorder.record`` (through frames.euler_from_quat,
-    aero_rates, Vehicle.wheel_heights and strut_strokes). The two are written separately:
-    on the same state they must give the same row (ground roll, climb, after the failure)."""
-    from mjroll import loop
+def test_the_history_row_against_mujocos_own_state(until):
+    """The history has one writer (mjroll.history, compiled in the loop, its Python body in
+    Recorder.record). Its row must match quantities taken independently from MuJoCo's own
+    arrays by name (ground roll, climb, after the failure): the attitude from the free joint's
+    quaternion (scipy's Euler decomposition), the wheel heights from the tyre geoms, the strut
+    strokes from the strut tendons' lengths, the tyre loads from the named touch sensors, and
+    the torque gauge from the engine's powers; the compiled and Python bodies agree."""
+    from scipy.spatial.transform import Rotation
+
+    from mjroll import history
     from mjroll._jit import py_func
 
     s = sim.Simulation(config.load_scenario(config.builtin_scenario_path("paper_fig5")))
     assert not s.advance(until=until)
-    p = s.procedure
-    rec = p._fly_args[16]
     veh, fl = s.vehicle, s.flight
-    recorder = sim.Recorder(2, veh.model.nq)
-    recorder.record(veh, s.time, p.phase, 0.0, fl)
-    compiled = np.zeros_like(recorder.buffer[0])
-    loop.record_row(compiled, s.time, veh.data.qpos, veh.data.qvel, *rec)
-    python = np.zeros_like(compiled)
-    py_func(loop.record_row)(python, s.time, veh.data.qpos, veh.data.qvel, *rec)
-    np.testing.assert_allclose(compiled, recorder.buffer[0], rtol=1e-12, atol=1e-12)
-    np.testing.assert_allclose(python, recorder.buffer[0], rtol=1e-12, atol=1e-12)
+    m, d = veh.model, veh.data
+    recorder = sim.Recorder(2, m.nq)
+    recorder.record(veh, s.time, s.procedure.phase, 0.0, fl)
+    row = dict(zip(sim.HISTORY_NAMES, recorder.buffer[0]))
+    compiled = np.full_like(recorder.buffer[0], np.nan)
+    history.record_row(compiled, s.time, d.qpos, d.qvel, 0.0, sim.Recorder.ground_args(veh),
+                       sim.Recorder.flight_args(fl))
+    python = np.full_like(compiled, np.nan)
+    py_func(history.record_row)(python, s.time, d.qpos, d.qvel, 0.0,
+                                sim.Recorder.ground_args(veh), sim.Recorder.flight_args(fl))
+    np.testing.assert_allclose(compiled, recorder.buffer[0], rtol=1e-13, atol=1e-13)
+    np.testing.assert_array_equal(python, recorder.buffer[0])
+    # attitude: R = Rz(-yaw) Ry(-pitch) Rx(roll) of the z-up frames (mjroll.frames), from
+    # the free joint's quaternion (xmat is MuJoCo's last RK4 stage, O(dt^2) from qpos)
+    w, x, y, z = d.joint("root").qpos[3:7]
+    zyx = Rotation.from_quat([x, y, z, w]).as_euler("ZYX")      # (-yaw, -pitch, roll)
+    assert row["roll"] == pytest.approx(zyx[2], abs=1e-9)
+    assert row["pitch"] == pytest.approx(-zyx[1], abs=1e-9)
+    assert row["yaw"] == pytest.approx(-zyx[0], abs=1e-9)
+    for k, w in enumerate(("left", "right", "tail")):
+        tyre = d.geom(f"tire_{w}")
+        radius = m.geom(f"tire_{w}").size[0]
+        assert row[f"wheel_height_{w}"] == pytest.approx(tyre.xpos[2] - radius, abs=1e-9)
+        assert row[f"tire_load_{w}"] == pytest.approx(d.sensor(f"tire_load_{w}").data[0],
+                                                      rel=1e-12)
+        tendon = m.tendon(f"strut_{w}")
+        stroke = m.tendon_range[tendon.id, 1] - d.ten_length[tendon.id]
+        assert row[f"strut_stroke_{w}"] == pytest.approx(stroke, abs=1e-5)
+    p100 = fl.data.engine.power_100pct
+    assert row["torque"] == pytest.approx(
+        fl.engine.power_delivered / (p100 * fl.rotor_speed), rel=1e-12)
+    assert row["rotor_speed"] == fl.rotor_speed
+    v = d.qvel[:3] - fl.wind
+    assert row["tas"] == pytest.approx(float(np.linalg.norm(v)), rel=1e-12)

@@ -10,12 +10,12 @@ from pathlib import Path
 import mjroll
 
 LAYERS = {
-    "units": 1, "frames": 1, "_jit": 1, "params": 1,
+    "units": 1, "frames": 1, "_jit": 1, "params": 1, "layout": 1,
     "atmosphere": 2,
     "config": 3, "types": 3, "pilots": 3, "vehicles": 3,
     "rotor": 4, "aero": 4, "gear": 4, "engine": 4, "forces": 4,
     "vehicle": 5,
-    "sim": 6, "flight": 6, "trim": 6, "phases": 6, "metrics": 6, "loop": 6,
+    "sim": 6, "flight": 6, "trim": 6, "phases": 6, "metrics": 6, "loop": 6, "history": 6,
 
     "outputs": 3,  # output files and provenance: beside the configuration (sim.py writes)
     "forking": 7,
