@@ -131,11 +131,13 @@ def main() -> None:
 
     rows.append(("engine step (Python)", _time(engine, n, rep)))
 
+    vk = vehicle.kernels()
+
     def apply(k):
         for _ in range(k):
             flight.apply_forces()
-            vehicle._force_body[:] = 0.0
-            vehicle._moment_body[:] = 0.0
+            vk.force_body[:] = 0.0
+            vk.moment_body[:] = 0.0
 
     rows.append(("whole step: Flight.apply_forces (forces + engines + rotor speed)",
                  _time(apply, n, rep)))

@@ -118,7 +118,7 @@ def items_at(scenario, t_pause, calls):
                                                rs.cs, rs.gp, rs.gs)
     hist, crash, crash_size = rs.hist, rs.crash, rs.crash_size
     rec = (rs.rec_ground, rs.rec_flight)
-    sensordata, touch = rs.rec_ground[0], rs.rec_ground[4]
+    sensordata, touch = rs.sensordata, rs.touch_adr
     qpos, qvel, geom_xpos, geom_xmat, warning_number = mj
     m, d = s.vehicle.model, s.vehicle.data
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS | mujoco.mjtState.mjSTATE_XFRC_APPLIED

@@ -40,24 +40,25 @@ HISTORY_NAMES = HISTORY.names
 
 
 @njit
-def record_ground(row, t, qpos, qvel, tow_force, sensordata, site_xpos, wheel_site, radii,
-                  touch, arm_qpos, strut_top, strut_bottom, strut_extended):
-    """The channels every procedure has, from MuJoCo's state (``qpos``/``qvel`` of the free
-    joint at address 0, the wheel sites, the touch sensors and the trailing arms)."""
+def record_ground(row, t, qpos, qvel, tow_force, rq, rv, sensordata, site_xpos, wheel_site,
+                  radii, touch, arm_qpos, strut_top, strut_bottom, strut_extended):
+    """The channels every procedure has, from MuJoCo's state: the fuselage's free joint
+    (position and quaternion at ``qpos[rq:rq + 7]``, world velocity and body rates at
+    ``qvel[rv:rv + 6]``), the wheel sites, the touch sensors and the trailing arms."""
     row[H_TIME] = t
-    row[H_X] = qpos[0]
-    row[H_Y] = qpos[1]
-    row[H_CG_HEIGHT] = qpos[2]
-    row[H_GROUND_SPEED] = math.hypot(qvel[0], qvel[1])
-    row[H_CLIMB_RATE] = qvel[2]
-    roll, pitch, yaw = euler_angles(qpos, 3)
+    row[H_X] = qpos[rq]
+    row[H_Y] = qpos[rq + 1]
+    row[H_CG_HEIGHT] = qpos[rq + 2]
+    row[H_GROUND_SPEED] = math.hypot(qvel[rv], qvel[rv + 1])
+    row[H_CLIMB_RATE] = qvel[rv + 2]
+    roll, pitch, yaw = euler_angles(qpos, rq + 3)
     row[H_ROLL] = roll
     row[H_PITCH] = pitch
     row[H_YAW] = yaw
     # aerospace rates: the y-left, z-up body rates have the opposite sign of q and r
-    row[H_ROLL_RATE] = qvel[3]
-    row[H_PITCH_RATE] = -qvel[4]
-    row[H_YAW_RATE] = -qvel[5]
+    row[H_ROLL_RATE] = qvel[rv + 3]
+    row[H_PITCH_RATE] = -qvel[rv + 4]
+    row[H_YAW_RATE] = -qvel[rv + 5]
     for k in range(wheel_site.shape[0]):
         row[H_WHEEL_HEIGHT_LEFT + k] = wheel_height(site_xpos, wheel_site[k], radii[k])
         row[H_TIRE_LOAD_LEFT + k] = sensordata[touch[k]]
@@ -67,11 +68,12 @@ def record_ground(row, t, qpos, qvel, tow_force, sensordata, site_xpos, wheel_si
 
 
 @njit
-def record_flight(row, qvel, ctl, out, ep, es, fs, wind):
-    """The channels of a flying aircraft: true airspeed, controls, the torque gauge, the
-    force model's rotor outputs and the rotor speed."""
+def record_flight(row, qvel, rv, ctl, out, ep, es, fs, wind):
+    """The channels of a flying aircraft: true airspeed (the free joint's world velocity at
+    ``qvel[rv:rv + 3]`` less the wind), controls, the torque gauge, the force model's rotor
+    outputs and the rotor speed."""
     nr = fs[FS_NR]
-    ax, ay, az = qvel[0] - wind[0], qvel[1] - wind[1], qvel[2] - wind[2]
+    ax, ay, az = qvel[rv] - wind[0], qvel[rv + 1] - wind[1], qvel[rv + 2] - wind[2]
     row[H_TAS] = math.sqrt(ax ** 2 + ay ** 2 + az ** 2)
     row[H_COLLECTIVE] = ctl[K_COLLECTIVE]
     row[H_LONGITUDINAL_CYCLIC] = ctl[K_LONGITUDINAL]

@@ -228,6 +228,8 @@ class RunState(NamedTuple):
     hist_qpos: object       # (rows, nq) MuJoCo qpos
     crash: object           # geom ids of the airframe's crash capsules
     crash_size: object      # their geom_size rows
+    sensordata: object      # MuJoCo's sensordata (the touch sensors' tyre loads)
+    touch_adr: object       # sensordata addresses of the touch sensors
     # carried in the argument packs above, named here for the snapshots
     fs: object              # mjroll.layout.FLIGHT_STATE
     es: object              # mjroll.layout.ENGINE_STATE
@@ -330,7 +332,7 @@ def fly(n_max, rs):
     dt = lf[LF_DT]
     x0, y0, t0 = lf[LF_X0], lf[LF_Y0], lf[LF_T0]
     rq = li[LI_RQ]
-    sensordata, touch = rs.rec_ground[0], rs.rec_ground[4]
+    sensordata, touch = rs.sensordata, rs.touch_adr
     for _ in range(n_max):
         if li[LI_PILOT_COUNT] % pilot_every == 0 and cmd[C_HOLD] == 0.0:
             if li[LI_EXTERNAL] != 0:

@@ -204,14 +204,15 @@ class Recorder:
     def ground_args(vehicle: Vehicle) -> tuple:
         """The arguments of :func:`mjroll.history.record_ground` after ``tow_force``."""
         vk, d = vehicle.kernels(), vehicle.data
-        return (d.sensordata, d.site_xpos, vk.wheel_sites, vk.wheel_radii, vk.touch_adr,
-                vk.arm_qpos, vk.strut_top, vk.strut_bottom, vk.strut_extended)
+        return (vk.root_qpos, vk.root_dof, d.sensordata, d.site_xpos, vk.wheel_sites,
+                vk.wheel_radii, vk.touch_adr, vk.arm_qpos, vk.strut_top, vk.strut_bottom,
+                vk.strut_extended)
 
     @staticmethod
     def flight_args(flight: Flight) -> tuple:
         """The arguments of :func:`mjroll.history.record_flight` after ``qvel``."""
-        return (flight.ctl, flight.out, flight.engine.p, flight.engine.s, flight.fs,
-                flight.wind)
+        return (flight.vehicle.kernels().root_dof, flight.ctl, flight.out, flight.engine.p,
+                flight.engine.s, flight.fs, flight.wind)
 
     def record(self, vehicle: Vehicle, t: float, phase: str, tow_force: float,
                flight: Flight | None = None) -> None:
@@ -567,6 +568,7 @@ class Takeoff(Procedure):
             ps=self.phases.state, cmd=self.phases.cmd, obs=fl.obs, ctl=fl.ctl, ck=self.ck,
             cs=self.cs, gp=gp, gs=gs, hist=recorder.buffer, hist_phase=recorder.phase_code,
             hist_qpos=recorder.qpos, crash=crash, crash_size=m.geom_size[crash].copy(),
+            sensordata=d.sensordata, touch_adr=vk.touch_adr,
             fs=fl.fs, es=fl.engine.s, fm_state=fm.state, fm_controls=fm.controls,
             fm_scratch=fm.scratch, fm_out=fm.out, brake_command=vk.brake_command,
             brake_deflection=vk.brake_deflection, peak_tire_loads=vk.peak_tire_loads,

@@ -150,20 +150,25 @@ def test_hinge_torque_is_the_strut_law():
     # change without re-running the gear update must move it along the law's tangent.
     v = Vehicle()
     m, d = v.model, v.data
+    # MuJoCo's addresses by name (the MJCF's arm joints and strut tendons)
+    arms = ("main_arm_left", "main_arm_right", "tail_arm")
+    arm_qpos = [int(m.joint(j).qposadr[0]) for j in arms]
+    arm_dof = [int(m.joint(j).dofadr[0]) for j in arms]
+    strut_id = [m.tendon(f"strut_{w}").id for w in ("left", "right", "tail")]
     scratch = mujoco.MjData(m)
     d.qpos[2] += 5.0
     angles = (-0.05, 0.04, -0.02)
     rates = (0.8, -0.6, 1.1)
     for k in range(3):
-        d.qpos[v._arm_qpos[k]] = angles[k]
-        d.qvel[v._arm_dof[k]] = rates[k]
+        d.qpos[arm_qpos[k]] = angles[k]
+        d.qvel[arm_dof[k]] = rates[k]
     v.refresh()
 
     def length(k, theta):
         scratch.qpos[:] = d.qpos
-        scratch.qpos[v._arm_qpos[k]] = theta
+        scratch.qpos[arm_qpos[k]] = theta
         mujoco.mj_fwdPosition(m, scratch)
-        return float(scratch.ten_length[v._strut[k]])
+        return float(scratch.ten_length[strut_id[k]])
 
     for k, strut in enumerate(_struts(v)):
         theta, rate = angles[k], rates[k]
@@ -172,20 +177,20 @@ def test_hinge_torque_is_the_strut_law():
         stroke = v.gear.strut_extended_length[k] - length(k, theta)
         stroke_rate = -lever * rate
         c = strut.orifice_compression if stroke_rate > 0 else strut.orifice_rebound
-        bearing = m.dof_damping[v._arm_dof[k]]
+        bearing = m.dof_damping[arm_dof[k]]
         expected = (_gas_force(stroke, strut) * lever
                     - c * abs(lever) ** 3 * rate * abs(rate) - bearing * rate)
-        assert d.qfrc_passive[v._arm_dof[k]] == pytest.approx(expected, rel=1e-6), k
+        assert d.qfrc_passive[arm_dof[k]] == pytest.approx(expected, rel=1e-6), k
     # Tangent: move each arm by 5 mrad and recompute only MuJoCo's passive forces.
     d.qvel[:] = 0.0
     for k in range(3):
-        d.qpos[v._arm_qpos[k]] = angles[k] + 0.005
+        d.qpos[arm_qpos[k]] = angles[k] + 0.005
     mujoco.mj_forward(m, d)
     for k, strut in enumerate(_struts(v)):
         theta = angles[k] + 0.005
         lever = (length(k, theta + 1e-6) - length(k, theta - 1e-6)) / 2e-6
         exact = _gas_force(v.gear.strut_extended_length[k] - length(k, theta), strut) * lever
-        assert d.qfrc_passive[v._arm_dof[k]] == pytest.approx(exact, rel=2e-3), k
+        assert d.qfrc_passive[arm_dof[k]] == pytest.approx(exact, rel=2e-3), k
 
 
 def test_parked_keyframe_is_static():

@@ -116,7 +116,7 @@ def _kicked_at_liftoff(nominal, kick):
     s = sim.Simulation(load_scenario(builtin_scenario_path("paper_fig5")))
     assert not s.advance(until=nominal.summary["liftoff_time"] + 1e-9)
     q = s.vehicle.data.qpos
-    rq = s.vehicle._root_qpos
+    rq = int(s.vehicle.model.joint("root").qposadr[0])
     half = -0.5 * kick  # body y points left: nose up is a negative rotation
     dq = np.array([math.cos(half), 0.0, math.sin(half), 0.0])
     out = np.empty(4)
