@@ -99,7 +99,7 @@ class FailureForks:
         """The events of the shared path up to its last snapshot (``{name: Event}``)."""
         from mjroll.phases import events_from_state
 
-        return events_from_state(self.snaps[-1].arrays[0]) if self.snaps else {}
+        return events_from_state(self.snaps[-1].arrays["ps"]) if self.snaps else {}
 
     def event_time(self, name: str, limit: float = math.inf):
         """[s] when the shared path has the event ``name`` (``liftoff``, ``cdp``, ...),

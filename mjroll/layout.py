@@ -391,6 +391,16 @@ GEAR_PARAMS = Layout("gear parameters", (
     "runway_mu",
 ), prefix="_PA_", size_const="_PA_SIZE")
 
+# The trim (mjroll.trim): the unknowns and the scaled residual of scipy's least squares.
+TRIM_UNKNOWNS = Layout("trim unknowns", (
+    "collective", "longitudinal_cyclic", "lateral_cyclic", "pedal",   # controls [rad]
+    "pitch", "roll",                                                  # attitude [rad]
+), prefix="X_", size_const="N_X")
+TRIM_RESIDUAL = Layout("trim residual", (
+    ("force", 3),             # force / weight, body axes [-]
+    ("moment", 3),            # moment about the CG / (weight x 1 m) [-]
+), prefix="R_", size_const="N_R")
+
 # ---------------------------------------------------------------------- the history row
 WHEELS = ("left", "right", "tail")
 """Wheel names, in the order of every per-wheel array."""
@@ -450,4 +460,4 @@ __all__ = ["Field", "Layout", "OBSERVATION", "COMMAND", "CONTROLS", "FORCE_STATE
            "ENGINE_STATE", "FLIGHT_PARAMS", "FLIGHT_STATE", "FLIGHT_INDEX", "PLAN",
            "EVENT_RECORD", "EVENT_NAMES", "PHASE_STATE", "LOOP_INTS", "LOOP_FLOATS",
            "CHECK_LIMITS", "CHECK_STATE", "STRUT_PARAMS", "GEAR_INDEX", "GEAR_GEOMETRY",
-           "GEAR_PARAMS", "WHEELS", "HISTORY", "H_FLIGHT"]
+           "GEAR_PARAMS", "TRIM_UNKNOWNS", "TRIM_RESIDUAL", "WHEELS", "HISTORY", "H_FLIGHT"]

@@ -44,7 +44,10 @@ from mjroll.forces import (
     ST_R22, ST_RHO, ST_U, ST_V, ST_W, ST_Z, AircraftData, ForceModel,
 )
 from mjroll.frames import quat_from_euler, quat_to_matrix
-from mjroll.layout import FORCE_OUT
+from mjroll.layout import FORCE_OUT, TRIM_RESIDUAL, TRIM_UNKNOWNS
+
+globals().update(TRIM_UNKNOWNS.constants())   # x[X_*]: the unknowns, mjroll.layout
+globals().update(TRIM_RESIDUAL.constants())   # r[R_*]: the residual
 
 OGE_HEIGHT = 1.0e4
 """[m] wheel height used for 'out of ground effect' (K_G = 1 to 1e-7)."""
@@ -52,10 +55,12 @@ OGE_HEIGHT = 1.0e4
 TRIM_TOLERANCE = 1e-7
 """Largest scaled residual (force / weight, moment / (weight x 1 m)) of an accepted trim."""
 
-# bounds on the unknowns: collective, B1, A1, pedal, pitch, roll [rad]
-_LOWER = np.radians([-5.0, -20.0, -20.0, -25.0, -45.0, -45.0])
-_UPPER = np.radians([30.0, 20.0, 20.0, 35.0, 45.0, 45.0])
-_START = np.radians([12.0, 2.0, 0.0, 10.0, 0.0, -2.0])
+# bounds on the unknowns and the hover-like start [deg], by name
+_BOUNDS_DEG = {"collective": (-5.0, 30.0, 12.0), "longitudinal_cyclic": (-20.0, 20.0, 2.0),
+               "lateral_cyclic": (-20.0, 20.0, 0.0), "pedal": (-25.0, 35.0, 10.0),
+               "pitch": (-45.0, 45.0, 0.0), "roll": (-45.0, 45.0, -2.0)}
+_LOWER, _UPPER, _START = (np.radians([_BOUNDS_DEG[n][j] for n in TRIM_UNKNOWNS.names])
+                          for j in range(3))
 
 
 @dataclass
@@ -103,8 +108,8 @@ class TrimResult:
 
     @property
     def unknowns(self) -> np.ndarray:
-        return np.array([self.collective, self.longitudinal_cyclic, self.lateral_cyclic,
-                         self.pedal, self.pitch, self.roll])
+        """The unknowns as the solver's vector (:data:`mjroll.layout.TRIM_UNKNOWNS`)."""
+        return np.array([getattr(self, name) for name in TRIM_UNKNOWNS.names])
 
 
 class Trimmer:
@@ -152,8 +157,9 @@ class Trimmer:
         A1, pedal, pitch, roll [rad]) at the trim condition; returns R (body -> world)."""
         m = self.model
         st, c = m.state, m.controls
-        c[CT_COLLECTIVE], c[CT_LONGITUDINAL], c[CT_LATERAL], c[CT_PEDAL] = x[0], x[1], x[2], x[3]
-        rot = quat_to_matrix(quat_from_euler(x[5], x[4], 0.0))
+        c[CT_COLLECTIVE], c[CT_LONGITUDINAL] = x[X_COLLECTIVE], x[X_LONGITUDINAL_CYCLIC]
+        c[CT_LATERAL], c[CT_PEDAL] = x[X_LATERAL_CYCLIC], x[X_PEDAL]
+        rot = quat_to_matrix(quat_from_euler(x[X_ROLL], x[X_PITCH], 0.0))
         horizontal = math.sqrt(max(airspeed * airspeed - climb_rate * climb_rate, 0.0))
         v_world = np.array([horizontal, 0.0, climb_rate])
         v_body = rot.T @ v_world
@@ -170,9 +176,10 @@ class Trimmer:
         rot = self.set_state(x, airspeed, climb_rate, wheel_height)
         out = self.model.evaluate()
         g_body = rot.T @ np.array([0.0, 0.0, -self.weight])
-        r = np.empty(6)
-        r[0:3] = (out[OUT_FORCE:OUT_FORCE + 3] + g_body) / self.weight
-        r[3:6] = (out[OUT_MOMENT:OUT_MOMENT + 3] + np.cross(self.cg_offset, g_body)) / self.weight
+        r = np.empty(N_R)
+        r[R_FORCE:R_FORCE + 3] = (out[OUT_FORCE:OUT_FORCE + 3] + g_body) / self.weight
+        r[R_MOMENT:R_MOMENT + 3] = (out[OUT_MOMENT:OUT_MOMENT + 3]
+                                    + np.cross(self.cg_offset, g_body)) / self.weight
         return r
 
     # ------------------------------------------------------------------ trim
@@ -210,8 +217,8 @@ class Trimmer:
         p_req = self.engine.power_required
         diag = FORCE_OUT.as_dict(out)   # by the declared names (mjroll.layout.FORCE_OUT)
         return TrimResult(
-            trimmed=res < TRIM_TOLERANCE, collective=float(x[0]), longitudinal_cyclic=float(x[1]),
-            lateral_cyclic=float(x[2]), pedal=float(x[3]), pitch=float(x[4]), roll=float(x[5]),
+            trimmed=res < TRIM_TOLERANCE,
+            **{name: float(x[TRIM_UNKNOWNS.offset(name)]) for name in TRIM_UNKNOWNS.names},
             airspeed=float(airspeed), climb_rate=float(climb_rate),
             wheel_height=float(wheel_height), main_rotor_power=p_main, tail_rotor_power=p_tail,
             power_required=p_req,
