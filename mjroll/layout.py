@@ -24,17 +24,19 @@ A field's constant name is the layout's prefix plus the field name in upper case
 declaration gives another one (``Field("longitudinal_accel", const="O_ACCEL")``); a layout's
 size constant is named by ``size_const`` (``N_OBS``).
 
-This module imports NumPy, the standard library and :mod:`mjroll.units` (constants only, for
-the history's output units); nothing that imports numba or MuJoCo.
+This module imports the standard library and :mod:`mjroll.units` (constants only, for the
+history's output units), and NumPy when an array is made or viewed; nothing that imports numba
+or MuJoCo.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from mjroll import units
+
+# NumPy is imported on first use (the arrays), not with the declarations: modules that only
+# need the constants (mjroll.types, for a cheap ``validate``) do not pay for it.
 
 
 @dataclass(frozen=True)
@@ -80,15 +82,15 @@ class Layout:
         Prefix of the constants (``"O_"``).
     size_const : str, optional
         Name of the size constant (``"N_OBS"``).
-    dtype : numpy dtype, optional
-        Element type (float64; int64 for index arrays).
+    dtype : str, optional
+        NumPy element type (``"float64"``; ``"int64"`` for index arrays).
     """
 
-    def __init__(self, name, fields, prefix="", size_const=None, dtype=np.float64):
+    def __init__(self, name, fields, prefix="", size_const=None, dtype="float64"):
         self.name = name
         self.prefix = prefix
         self.size_const = size_const
-        self.dtype = np.dtype(dtype)
+        self._dtype = str(dtype)
         self.fields = tuple(_field(f) for f in fields)
         names = [f.name for f in self.fields]
         if len(set(names)) != len(names):
@@ -104,8 +106,21 @@ class Layout:
             at += f.width
         self.size = at
         self.names = tuple(names)
-        self.structured = np.dtype([(f.name, self.dtype) if f.width == 1
-                                    else (f.name, self.dtype, (f.width,)) for f in self.fields])
+
+    @property
+    def dtype(self):
+        """The NumPy element type."""
+        import numpy as np
+
+        return np.dtype(self._dtype)
+
+    @property
+    def structured(self):
+        """The NumPy structured dtype with one named field per declared field."""
+        import numpy as np
+
+        return np.dtype([(f.name, self._dtype) if f.width == 1
+                         else (f.name, self._dtype, (f.width,)) for f in self.fields])
 
     # ------------------------------------------------------------------ declaration
     def __len__(self) -> int:
@@ -146,25 +161,29 @@ class Layout:
         return tuple(f.meta[key] for f in self.fields)
 
     # ------------------------------------------------------------------ arrays
-    def zeros(self, rows=None) -> np.ndarray:
+    def zeros(self, rows=None):
         """A zeroed array of this layout (``rows`` of them when given)."""
-        return np.zeros(self.size if rows is None else (rows, self.size), dtype=self.dtype)
+        import numpy as np
 
-    def full(self, value, rows=None) -> np.ndarray:
+        return np.zeros(self.size if rows is None else (rows, self.size), dtype=self._dtype)
+
+    def full(self, value, rows=None):
+        """An array of this layout filled with ``value`` (``rows`` of them when given)."""
+        import numpy as np
+
         shape = self.size if rows is None else (rows, self.size)
-        return np.full(shape, value, dtype=self.dtype)
+        return np.full(shape, value, dtype=self._dtype)
 
     def check(self, arr) -> None:
         if arr.shape[-1] != self.size or arr.dtype != self.dtype:
             raise ValueError(f"{self.name}: expected {self.dtype} arrays of {self.size}, got "
                              f"{arr.dtype} of shape {arr.shape}")
 
-    def view(self, arr) -> np.ndarray:
+    def view(self, arr):
         """A structured (named) view of ``arr`` (shares memory): ``view["airspeed"]``; for a
-        2-D array of rows, ``view["time"]`` is the column."""
+        2-D array of rows (C-contiguous), ``view["time"]`` is the column."""
         self.check(arr)
-        return np.ascontiguousarray(arr).view(self.structured)[..., 0] if arr.ndim > 1 else (
-            arr.view(self.structured)[0])
+        return arr.view(self.structured)[..., 0] if arr.ndim > 1 else arr.view(self.structured)[0]
 
     def get(self, arr, name: str):
         """Field ``name`` of ``arr``: a float for a scalar field, else a view."""
@@ -186,13 +205,13 @@ class Layout:
             out[f.name] = float(arr[a]) if f.width == 1 else arr[a:a + f.width].copy()
         return out
 
-    def copy(self, src, dst=None) -> np.ndarray:
+    def copy(self, src, dst=None):
         """Copy ``src`` into ``dst`` (a new array when None) and return ``dst``."""
         self.check(src)
         if dst is None:
             return src.copy()
         self.check(dst)
-        np.copyto(dst, src)
+        dst[...] = src
         return dst
 
 
@@ -319,7 +338,7 @@ FLIGHT_STATE = Layout("flight state", (
 
 FLIGHT_INDEX = Layout("flight indices", (
     ("wheel_site", 3), ("touch", 3), "rq", "rv",
-), prefix="FI_", size_const="N_FI", dtype=np.int64)
+), prefix="FI_", size_const="N_FI", dtype="int64")
 
 # The phase logic (mjroll.phases): the plan, and its state with one event record per event.
 PLAN = Layout("takeoff plan", (
@@ -348,7 +367,7 @@ PHASE_STATE = Layout("phase state", (
 LOOP_INTS = Layout("loop counters", (
     "step", "pilot_count", "pilot_every", "every", "rec_n", "warn_total", "external",
     "pilot_pending", "mj_step", "model", "data", "pilot", "contact_geom", "rq",
-), prefix="LI_", size_const="N_LI", dtype=np.int64)
+), prefix="LI_", size_const="N_LI", dtype="int64")
 """Loop counters and addresses (int64)."""
 
 LOOP_FLOATS = Layout("loop clock", (
@@ -383,7 +402,7 @@ STRUT_PARAMS = Layout("strut parameters", (
 ), prefix="_SP_", size_const="_SP_SIZE")
 GEAR_INDEX = Layout("gear index rows", (
     "arm_qpos", "arm_dof", "arm_jnt", "arm_body", "wheel_dof", "touch", "wheel_site",
-), prefix="_IX_", size_const="_IX_SIZE", dtype=np.int64)
+), prefix="_IX_", size_const="_IX_SIZE", dtype="int64")
 GEAR_GEOMETRY = Layout("gear geometry rows", ("top", "bottom", "pivot", "arm_com", "wheel"),
                        prefix="_GE_", size_const="_GE_SIZE")
 GEAR_PARAMS = Layout("gear parameters", (

@@ -199,6 +199,7 @@ class Recorder:
         self.phase_names = list(PHASE_CODES)
         self.qpos = np.zeros((capacity, nq))
         self.n = 0
+        self._args = None   # (vehicle, flight, ground args, flight args) of the last record
 
     @staticmethod
     def ground_args(vehicle: Vehicle) -> tuple:
@@ -222,14 +223,16 @@ class Recorder:
 
         if self.n >= len(self.buffer):
             return
+        if self._args is None or self._args[0] is not vehicle or self._args[1] is not flight:
+            self._args = (vehicle, flight, self.ground_args(vehicle),
+                          None if flight is None else self.flight_args(flight))
         row = self.buffer[self.n]
         d = vehicle.data
-        py_func(record_ground)(row, float(t), d.qpos, d.qvel, float(tow_force),
-                               *self.ground_args(vehicle))
+        py_func(record_ground)(row, float(t), d.qpos, d.qvel, float(tow_force), *self._args[2])
         self.qpos[self.n] = d.qpos
         if flight is not None:
             controls_to_array(flight.controls, flight.ctl)
-            py_func(record_flight)(row, d.qvel, *self.flight_args(flight))
+            py_func(record_flight)(row, d.qvel, *self._args[3])
         if phase not in self.phase_names:
             self.phase_names.append(phase)
         self.phase_code[self.n] = self.phase_names.index(phase)

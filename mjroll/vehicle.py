@@ -656,6 +656,7 @@ class Vehicle:
         self._warning_total = 0
         self._key_parked = m.key("parked").id
         self._extended = None
+        self._kernels = None
         d = self.data
         self._gear_args = (
             d.qpos, d.qvel, self._root_qpos, self._root_dof, d.sensordata, d.site_xpos,
@@ -675,7 +676,13 @@ class Vehicle:
         self.reset()
 
     def kernels(self) -> VehicleKernels:
-        """The named arrays and addresses of :class:`VehicleKernels` (views, not copies)."""
+        """The named arrays and addresses of :class:`VehicleKernels` (views, not copies;
+        built once)."""
+        if self._kernels is None:
+            self._kernels = self._make_kernels()
+        return self._kernels
+
+    def _make_kernels(self) -> VehicleKernels:
         return VehicleKernels(
             pre_args=self._pre_args, post_args=self._post_args,
             warning_view=self._warning_view, root_qpos=self._root_qpos,
