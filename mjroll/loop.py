@@ -6,9 +6,11 @@ Why
 A takeoff is ~20,000 steps of 4 ms. In the Python loop each step paid for the pilot, the
 observation, the phase logic, the checks and the recorder in Python (about 25 us) plus the
 dispatch of several compiled kernels, on top of ``mj_step`` itself. :func:`fly` runs all of it
-in one numba function that calls MuJoCo's C ``mj_step`` directly (:func:`mj_step_call`: the
-function's address and the ``mjModel``/``mjData`` pointers are passed as integers, so the
-compiled code stays cacheable across processes).
+in one numba function that calls MuJoCo's C ``mj_step`` directly
+(:func:`mjroll.mjstep.mj_step_call`: the function's address and the ``mjModel``/``mjData``
+pointers are passed as integers, so the compiled code stays cacheable across processes; where
+MuJoCo's private addresses cannot be had, the address is that of a callback into
+``mujoco.mj_step``, see :mod:`mjroll.mjstep`).
 
 What runs inside
 ----------------
@@ -47,17 +49,15 @@ Layer 6 (with :mod:`mjroll.sim`).
 
 from __future__ import annotations
 
-import ctypes
-import glob
 import math
-import os
 
 import numpy as np
 
-from mjroll import units
+from mjroll import mjstep, units
 from mjroll._jit import JIT_ENABLED, njit
 from mjroll.engine import engine_fail
 from mjroll.flight import flight_forces, flight_observe
+from mjroll.mjstep import mj_step_call
 from mjroll.forces import (
     OUT_DOWNLOAD, OUT_MAIN_A1, OUT_MAIN_B1, OUT_MAIN_KG, OUT_MAIN_POWER, OUT_MAIN_THRUST,
     OUT_MAIN_VI, OUT_TAIL_POWER,
@@ -74,46 +74,22 @@ from mjroll.types import (
 )
 from mjroll.vehicle import _post_step, _pre_step, strut_kinematics
 
-# ------------------------------------------------------------------ MuJoCo's C mj_step
+# ------------------------------------------------------------------ MuJoCo's mj_step and the pilot
+# How MuJoCo is reached (the C mj_step at its address, or mujoco.mj_step from Python) is
+# mjroll.mjstep's: the loop calls mj_step_call(li[LI_MJ_STEP], li[LI_MODEL], li[LI_DATA]) with
+# the three integers of mjstep.handles(model, data).
 
 
-def _libmujoco():
-    import mujoco
+def __getattr__(name):
+    if name == "MJ_STEP_ADDRESS":   # the address the loop calls to step (mjroll.mjstep)
+        return mjstep.stepper().address
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
-    here = os.path.dirname(mujoco.__file__)
-    found = sorted(glob.glob(os.path.join(here, "libmujoco.so*"))
-                   + glob.glob(os.path.join(here, "libmujoco*.dylib"))
-                   + glob.glob(os.path.join(here, "mujoco.dll")))
-    if not found:
-        raise ImportError(f"the MuJoCo shared library was not found in {here}")
-    return ctypes.CDLL(found[0])
-
-
-_LIB = _libmujoco()
-_MJ_STEP = _LIB.mj_step
-_MJ_STEP.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
-_MJ_STEP.restype = None
-MJ_STEP_ADDRESS = ctypes.cast(_MJ_STEP, ctypes.c_void_p).value
-"""Address of MuJoCo's ``void mj_step(const mjModel*, mjData*)``."""
 
 if JIT_ENABLED:  # pragma: no cover - depends on the environment
     from llvmlite import ir
     from numba import types as _types
     from numba.extending import intrinsic
-
-    @intrinsic
-    def _call_void2(typingctx, fn, a, b):
-        """Call ``void fn(void*, void*)`` at an address (all three given as integers)."""
-        sig = _types.void(fn, a, b)
-
-        def codegen(context, builder, signature, args):
-            ptr = ir.IntType(8).as_pointer()
-            fnty = ir.FunctionType(ir.VoidType(), [ptr, ptr])
-            f = builder.inttoptr(args[0], fnty.as_pointer())
-            builder.call(f, [builder.inttoptr(args[1], ptr), builder.inttoptr(args[2], ptr)])
-            return context.get_dummy_value()
-
-        return sig, codegen
 
     @intrinsic
     def _call_pilot(typingctx, fn, gp, n_gp, gs, n_gs, obs, cmd, ctl):
@@ -135,10 +111,6 @@ if JIT_ENABLED:  # pragma: no cover - depends on the environment
         return sig, codegen
 
     @njit
-    def mj_step_call(fn, model, data):
-        _call_void2(fn, model, data)
-
-    @njit
     def pilot_call(fn, gp, gs, obs, cmd, ctl):
         _call_pilot(fn, gp.ctypes.data, gp.shape[0], gs.ctypes.data, gs.shape[0],
                     obs.ctypes.data, cmd.ctypes.data, ctl.ctypes.data)
@@ -146,13 +118,9 @@ if JIT_ENABLED:  # pragma: no cover - depends on the environment
 else:
     _PY_PILOTS: dict = {}
 
-    def mj_step_call(fn, model, data):
-        """Without numba: MuJoCo's C mj_step through ctypes."""
-        _MJ_STEP(model, data)
-
     def pilot_call(fn, gp, gs, obs, cmd, ctl):
         """Without numba the "address" of a pilot kernel is the id of its Python function."""
-        _PY_PILOTS[fn](gp, gs, obs, cmd, ctl)
+        _PY_PILOTS[int(fn)](gp, gs, obs, cmd, ctl)
 
 
 def pilot_address(step):

@@ -589,7 +589,7 @@ class Takeoff(Procedure):
 
     def fly_setup(self, recorder, every, t0, x0, max_distance) -> None:
         """Build the packed state and the argument tuple of the compiled loop (once)."""
-        from mjroll import loop
+        from mjroll import loop, mjstep
 
         veh, fl = self.vehicle, self.flight
         d, m = veh.data, veh.model
@@ -597,8 +597,7 @@ class Takeoff(Procedure):
         li[loop.LI_PILOT_EVERY], li[loop.LI_EVERY] = self.pilot_every, every
         li[loop.LI_REC_N], li[loop.LI_WARN_TOTAL] = recorder.n, veh._warning_total
         li[loop.LI_EXTERNAL] = 0 if self.kernel is not None else 1
-        li[loop.LI_MJ_STEP] = loop.MJ_STEP_ADDRESS
-        li[loop.LI_MODEL], li[loop.LI_DATA] = m._address, d._address
+        li[loop.LI_MJ_STEP], li[loop.LI_MODEL], li[loop.LI_DATA] = mjstep.handles(m, d)
         li[loop.LI_RQ] = veh._root_qpos
         if self.kernel is not None:
             li[loop.LI_PILOT] = loop.pilot_address(self.kernel.step)

@@ -14,7 +14,7 @@ LAYERS = {
     "atmosphere": 2,
     "config": 3, "types": 3, "pilots": 3, "vehicles": 3,
     "rotor": 4, "aero": 4, "gear": 4, "engine": 4, "forces": 4,
-    "vehicle": 5,
+    "vehicle": 5, "mjstep": 5,
     "sim": 6, "flight": 6, "trim": 6, "phases": 6, "metrics": 6, "loop": 6,
 
     "outputs": 3,  # output files and provenance: beside the configuration (sim.py writes)
