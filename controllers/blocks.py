@@ -2,9 +2,9 @@
 
 Every block runs at a fixed time step ``dt`` [s] given when it is built. ``step`` takes the
 input held over the next step, advances the block by ``dt`` and returns the new output.
-``step`` uses plain Python floats and scalar arithmetic only: it allocates no containers and
-costs a few microseconds. Anything expensive (matrix exponentials) is done once, at
-construction. ``reset`` puts a block into a known steady state.
+``step`` is scalar arithmetic on the block's packed float array (see "Packed state" below:
+the same kernels the compiled pilot runs): it allocates no containers and costs a few
+microseconds. Anything expensive (matrix exponentials) is done once, at construction. ``reset`` puts a block into a known steady state.
 
 Sampling convention
 -------------------
@@ -98,6 +98,17 @@ GainSchedule
 ------------
 ``k(h) = k0 + (k1 - k0) (h - h0)/(h1 - h0)`` for h0 < h < h1, k0 below h0, k1 above h1.
 
+Packed state (one law for the Python blocks and the compiled pilot)
+-------------------------------------------------------------------
+The state and coefficients of a PID, a biodynamic filter and a low-pass live in a float array
+with the layout declared below (``P_*``, ``F_*``, ``L_*``, from a base index ``b``); their
+``reset``/``step`` laws are the numba kernels :func:`pid_reset`, :func:`pid_step`,
+:func:`filter_reset`, :func:`filter_step`, :func:`lowpass_reset`, :func:`lowpass_step` on
+``(s, b, ...)``. A compiled pilot (:mod:`controllers.paper_kernel`) packs its blocks one after
+another into its state array and calls the kernels inside its own; the classes below hold
+one block's array (``.state``) and call the same kernels' plain-Python bodies. The classes'
+constructors do the design (checks, ZOH coefficients), once.
+
 Symbols: dt time step [s]; tau_P delay [s]; T_L, T_I, T_N, T, T_f time constants [s]; r rate
 [unit/s]; kp [out/err], ki [out/(err s)], kd [out s/err]; h wheel height [m].
 
@@ -112,6 +123,10 @@ from __future__ import annotations
 import functools
 import math
 
+import numpy as np
+
+from mjroll._jit import njit, py_func
+
 __all__ = [
     "BiodynamicFilter",
     "GainSchedule",
@@ -119,9 +134,32 @@ __all__ = [
     "PID",
     "RateLimiter",
     "clamp",
+    "filter_reset",
+    "filter_step",
+    "lowpass_reset",
+    "lowpass_step",
+    "pid_reset",
+    "pid_step",
 ]
 
+# ------------------------------------------------------------------ packed layouts
+(P_KP, P_KI, P_KD, P_OMIN, P_OMAX, P_ILO, P_IHI, P_A, P_B, P_DT, P_INVDT, P_GS, P_I, P_Z,
+ P_OUT, P_SAT) = range(16)
+"""PID: gains, output limits, integrator limits, derivative filter ``a``/``b``, dt, 1/dt,
+gain scale; then the state: integrator, derivative-filter state, output, saturated (0/1)."""
+PID_SIZE = 16
+(F_N, F_IDX, F_X1, F_X2, F_OUT, F_A11, F_A12, F_A21, F_A22, F_B1, F_B2, F_C1, F_C2, F_D, F_XS1,
+ F_XS2) = range(16)
+"""Biodynamic filter: delay samples n, ring index, states, output, ZOH coefficients, steady
+state; the ``n`` samples of the delay line follow the head (``FILTER_HEAD + n`` entries)."""
+FILTER_HEAD = 16
+L_OUT, L_A, L_B = range(3)
+"""Low-pass: output, ``a = exp(-dt/T)``, ``b = 1 - a``."""
+LOWPASS_SIZE = 3
 
+
+# ------------------------------------------------------------------ the laws (kernels)
+@njit
 def clamp(x: float, lo: float, hi: float) -> float:
     """Limit ``x`` to ``[lo, hi]``.
 
@@ -143,6 +181,123 @@ def clamp(x: float, lo: float, hi: float) -> float:
     if x > hi:
         return hi
     return x
+
+
+@njit
+def pid_reset(s, b, output, error, rate):
+    """:meth:`PID.reset` on the PID packed at ``s[b:]``."""
+    g = s[b + P_GS]
+    i = output - g * s[b + P_KP] * error + g * s[b + P_KD] * rate
+    s[b + P_I] = clamp(i, s[b + P_ILO], s[b + P_IHI])
+    s[b + P_Z] = error
+    s[b + P_OUT] = clamp(output, s[b + P_OMIN], s[b + P_OMAX])
+    s[b + P_SAT] = 0.0
+
+
+@njit
+def pid_step(s, b, error, use_rate, rate):
+    """:meth:`PID.step` on the PID packed at ``s[b:]``; ``use_rate`` False: the filtered
+    derivative of the error (``rate`` unused)."""
+    g = s[b + P_GS]
+    z = s[b + P_Z]
+    z_new = s[b + P_A] * z + s[b + P_B] * error
+    s[b + P_Z] = z_new
+    if use_rate:
+        d_term = -g * s[b + P_KD] * rate
+    else:
+        d_term = g * s[b + P_KD] * (z_new - z) * s[b + P_INVDT]
+    i = s[b + P_I]
+    u_raw = g * s[b + P_KP] * error + i + d_term
+    di = g * s[b + P_KI] * error * s[b + P_DT]
+    if u_raw >= s[b + P_OMAX]:
+        u = s[b + P_OMAX]
+        s[b + P_SAT] = 1.0
+        if di > 0.0:
+            di = 0.0
+    elif u_raw <= s[b + P_OMIN]:
+        u = s[b + P_OMIN]
+        s[b + P_SAT] = 1.0
+        if di < 0.0:
+            di = 0.0
+    else:
+        u = u_raw
+        s[b + P_SAT] = 0.0
+    i += di
+    if i > s[b + P_IHI]:
+        i = s[b + P_IHI]
+    elif i < s[b + P_ILO]:
+        i = s[b + P_ILO]
+    s[b + P_I] = i
+    s[b + P_OUT] = u
+    return u
+
+
+@njit
+def filter_reset(s, b, value):
+    """:meth:`BiodynamicFilter.reset` on the filter packed at ``s[b:]``."""
+    n = int(s[b + F_N])
+    for j in range(n):
+        s[b + FILTER_HEAD + j] = value
+    s[b + F_IDX] = 0.0
+    s[b + F_X1] = s[b + F_XS1] * value
+    s[b + F_X2] = s[b + F_XS2] * value
+    s[b + F_OUT] = value
+
+
+@njit
+def filter_step(s, b, u):
+    """:meth:`BiodynamicFilter.step` on the filter packed at ``s[b:]``."""
+    n = int(s[b + F_N])
+    if n:
+        i = int(s[b + F_IDX])
+        w = s[b + FILTER_HEAD + i]
+        s[b + FILTER_HEAD + i] = u
+        i += 1
+        s[b + F_IDX] = 0.0 if i == n else float(i)
+    else:
+        w = u
+    x1 = s[b + F_X1]
+    x2 = s[b + F_X2]
+    x1n = s[b + F_A11] * x1 + s[b + F_A12] * x2 + s[b + F_B1] * w
+    x2n = s[b + F_A21] * x1 + s[b + F_A22] * x2 + s[b + F_B2] * w
+    s[b + F_X1] = x1n
+    s[b + F_X2] = x2n
+    y = s[b + F_C1] * x1n + s[b + F_C2] * x2n + s[b + F_D] * w
+    s[b + F_OUT] = y
+    return y
+
+
+@njit
+def lowpass_reset(s, b, value):
+    """:meth:`LowPass.reset` on the low-pass packed at ``s[b:]``."""
+    s[b + L_OUT] = value
+
+
+@njit
+def lowpass_step(s, b, u):
+    """:meth:`LowPass.step` on the low-pass packed at ``s[b:]``."""
+    y = s[b + L_A] * s[b + L_OUT] + s[b + L_B] * u
+    s[b + L_OUT] = y
+    return y
+
+
+# the classes call the plain-Python bodies (a compiled kernel called from Python pays for its
+# dispatch on every call; only clamp, inside pid_reset, is still dispatched)
+_pid_reset, _pid_step = py_func(pid_reset), py_func(pid_step)
+_filter_reset, _filter_step = py_func(filter_reset), py_func(filter_step)
+_lowpass_reset, _lowpass_step = py_func(lowpass_reset), py_func(lowpass_step)
+
+
+def _slot(index: int, doc: str):
+    """A float attribute stored in the block's packed ``state`` at ``index``."""
+
+    def get(self):
+        return float(self.state[index])
+
+    def set_(self, value):
+        self.state[index] = value
+
+    return property(get, set_, doc=doc)
 
 
 def _check_dt(dt: float) -> float:
@@ -244,12 +399,10 @@ class BiodynamicFilter:
         (``t_lead > 0`` with both lags zero).
     """
 
-    __slots__ = (
-        "dt", "tau_p", "t_lead", "t_lag_i", "t_lag_n", "delay_samples", "delay", "output",
-        "_buf", "_idx",
-        "_a11", "_a12", "_a21", "_a22", "_b1", "_b2", "_c1", "_c2", "_d", "_xs1", "_xs2",
-        "_x1", "_x2",
-    )
+    __slots__ = ("dt", "tau_p", "t_lead", "t_lag_i", "t_lag_n", "delay_samples", "delay",
+                 "state")
+
+    output = _slot(F_OUT, "Last output.")
 
     def __init__(self, dt: float, tau_p: float, t_lead: float, t_lag_i: float, t_lag_n: float):
         self.dt = _check_dt(dt)
@@ -260,8 +413,8 @@ class BiodynamicFilter:
         n = delay_samples(self.tau_p, self.dt)
         self.delay_samples = n
         self.delay = n * self.dt
-        self._buf = [0.0] * n
-        self._idx = 0
+        st = self.state = np.zeros(FILTER_HEAD + n)
+        st[F_N] = n
 
         t1, t2 = sorted((self.t_lag_i, self.t_lag_n))
         tl = self.t_lead
@@ -278,12 +431,12 @@ class BiodynamicFilter:
             raise ValueError("t_lead > 0 with t_lag_i = t_lag_n = 0: H_P(s) is improper")
 
         ad, bd = _zoh(tuple(map(tuple, a_cont)), self.dt, tuple(xs))
-        self._a11, self._a12 = ad[0]
-        self._a21, self._a22 = ad[1]
-        self._b1, self._b2 = bd
-        self._c1, self._c2 = float(c[0]), float(c[1])
-        self._d = float(d)
-        self._xs1, self._xs2 = xs
+        st[F_A11], st[F_A12] = ad[0]
+        st[F_A21], st[F_A22] = ad[1]
+        st[F_B1], st[F_B2] = bd
+        st[F_C1], st[F_C2] = float(c[0]), float(c[1])
+        st[F_D] = float(d)
+        st[F_XS1], st[F_XS2] = xs
         self.reset(0.0)
 
     def reset(self, value: float = 0.0) -> None:
@@ -297,14 +450,7 @@ class BiodynamicFilter:
         value : float
             Constant input (and output).
         """
-        value = float(value)
-        buf = self._buf
-        for i in range(len(buf)):
-            buf[i] = value
-        self._idx = 0
-        self._x1 = self._xs1 * value
-        self._x2 = self._xs2 * value
-        self.output = value
+        _filter_reset(self.state, 0, float(value))
 
     def step(self, u: float) -> float:
         """Advance by one time step with input ``u`` held over the step.
@@ -320,25 +466,7 @@ class BiodynamicFilter:
             Output at the end of the step. After a step from a zero steady state, the first
             ``delay_samples`` outputs are exactly 0.
         """
-        n = self.delay_samples
-        if n:
-            buf = self._buf
-            i = self._idx
-            w = buf[i]
-            buf[i] = u
-            i += 1
-            self._idx = 0 if i == n else i
-        else:
-            w = u
-        x1 = self._x1
-        x2 = self._x2
-        x1n = self._a11 * x1 + self._a12 * x2 + self._b1 * w
-        x2n = self._a21 * x1 + self._a22 * x2 + self._b2 * w
-        self._x1 = x1n
-        self._x2 = x2n
-        y = self._c1 * x1n + self._c2 * x2n + self._d * w
-        self.output = y
-        return y
+        return float(_filter_step(self.state, 0, u))
 
 
 class LowPass:
@@ -357,14 +485,16 @@ class LowPass:
         Last output.
     """
 
-    __slots__ = ("dt", "time_constant", "output", "_a", "_b")
+    __slots__ = ("dt", "time_constant", "state")
+
+    output = _slot(L_OUT, "Last output.")
 
     def __init__(self, dt: float, time_constant: float):
         self.dt = _check_dt(dt)
         self.time_constant = _check_time_constant("time_constant", time_constant)
-        self._a = math.exp(-self.dt / self.time_constant) if self.time_constant > 0.0 else 0.0
-        self._b = 1.0 - self._a
-        self.output = 0.0
+        st = self.state = np.zeros(LOWPASS_SIZE)
+        st[L_A] = math.exp(-self.dt / self.time_constant) if self.time_constant > 0.0 else 0.0
+        st[L_B] = 1.0 - st[L_A]
 
     def reset(self, value: float = 0.0) -> None:
         """Set the output (steady state for the constant input ``value``).
@@ -374,7 +504,7 @@ class LowPass:
         value : float
             Output.
         """
-        self.output = float(value)
+        _lowpass_reset(self.state, 0, float(value))
 
     def step(self, u: float) -> float:
         """Advance one step with ``u`` held; return the output at the end of the step.
@@ -389,9 +519,7 @@ class LowPass:
         float
             New output.
         """
-        y = self._a * self.output + self._b * u
-        self.output = y
-        return y
+        return float(_lowpass_step(self.state, 0, u))
 
 
 class RateLimiter:
@@ -488,34 +616,42 @@ class PID:
         Whether the last unsaturated output was at or beyond a limit.
     """
 
-    __slots__ = (
-        "dt", "kp", "ki", "kd", "gain_scale", "out_min", "out_max", "derivative_time_constant",
-        "integrator_limit", "integrator", "output", "saturated",
-        "_i_lo", "_i_hi", "_a", "_b", "_inv_dt", "_z",
-    )
+    __slots__ = ("dt", "derivative_time_constant", "integrator_limit", "state")
+
+    kp = _slot(P_KP, "Proportional gain [out/err].")
+    ki = _slot(P_KI, "Integral gain [out/(err s)].")
+    kd = _slot(P_KD, "Derivative gain [out s/err].")
+    gain_scale = _slot(P_GS, "Global multiplier of kp, ki and kd [-].")
+    out_min = _slot(P_OMIN, "Lower output limit.")
+    out_max = _slot(P_OMAX, "Upper output limit.")
+    integrator = _slot(P_I, "Integral term [output units], gains included.")
+    output = _slot(P_OUT, "Last (saturated) output.")
+    saturated = property(lambda self: bool(self.state[P_SAT]),
+                         doc="Whether the last unsaturated output was at or beyond a limit.")
 
     def __init__(self, dt: float, kp: float, ki: float, kd: float, out_min: float,
                  out_max: float, derivative_time_constant: float = 0.05,
                  integrator_limit: float | None = None):
         self.dt = _check_dt(dt)
-        self.kp, self.ki, self.kd = float(kp), float(ki), float(kd)
-        self.gain_scale = 1.0
+        st = self.state = np.zeros(PID_SIZE)
+        st[P_KP], st[P_KI], st[P_KD] = float(kp), float(ki), float(kd)
+        st[P_GS] = 1.0
         out_min, out_max = float(out_min), float(out_max)
         if not out_min <= out_max:
             raise ValueError(f"need out_min <= out_max, got {out_min!r}, {out_max!r}")
-        self.out_min, self.out_max = out_min, out_max
+        st[P_OMIN], st[P_OMAX] = out_min, out_max
         tf = _check_time_constant("derivative_time_constant", derivative_time_constant)
         self.derivative_time_constant = tf
-        self._a = math.exp(-self.dt / tf) if tf > 0.0 else 0.0
-        self._b = 1.0 - self._a
-        self._inv_dt = 1.0 / self.dt
+        st[P_A] = math.exp(-self.dt / tf) if tf > 0.0 else 0.0
+        st[P_B] = 1.0 - st[P_A]
+        st[P_DT], st[P_INVDT] = self.dt, 1.0 / self.dt
         if integrator_limit is None:
-            self._i_lo, self._i_hi = out_min, out_max
+            st[P_ILO], st[P_IHI] = out_min, out_max
         else:
             limit = float(integrator_limit)
             if not limit >= 0.0:
                 raise ValueError(f"integrator_limit must be >= 0 or None, got {limit!r}")
-            self._i_lo, self._i_hi = -limit, limit
+            st[P_ILO], st[P_IHI] = -limit, limit
         self.integrator_limit = integrator_limit
         self.reset(0.0)
 
@@ -537,12 +673,7 @@ class PID:
             Measured rate expected at the first step (default 0). Leave it 0 if the steps
             will use the filtered derivative of the error (that derivative starts at 0).
         """
-        g = self.gain_scale
-        i = float(output) - g * self.kp * error + g * self.kd * measurement_rate
-        self.integrator = clamp(i, self._i_lo, self._i_hi)
-        self._z = float(error)
-        self.output = clamp(float(output), self.out_min, self.out_max)
-        self.saturated = False
+        _pid_reset(self.state, 0, float(output), float(error), float(measurement_rate))
 
     def step(self, error: float, measurement_rate: float | None = None) -> float:
         """One control step.
@@ -561,38 +692,9 @@ class PID:
         float
             Output, saturated to ``[out_min, out_max]``.
         """
-        g = self.gain_scale
-        z = self._z
-        z_new = self._a * z + self._b * error
-        self._z = z_new
         if measurement_rate is None:
-            d_term = g * self.kd * (z_new - z) * self._inv_dt
-        else:
-            d_term = -g * self.kd * measurement_rate
-        i = self.integrator
-        u_raw = g * self.kp * error + i + d_term
-        di = g * self.ki * error * self.dt
-        if u_raw >= self.out_max:
-            u = self.out_max
-            self.saturated = True
-            if di > 0.0:
-                di = 0.0
-        elif u_raw <= self.out_min:
-            u = self.out_min
-            self.saturated = True
-            if di < 0.0:
-                di = 0.0
-        else:
-            u = u_raw
-            self.saturated = False
-        i += di
-        if i > self._i_hi:
-            i = self._i_hi
-        elif i < self._i_lo:
-            i = self._i_lo
-        self.integrator = i
-        self.output = u
-        return u
+            return float(_pid_step(self.state, 0, error, False, 0.0))
+        return float(_pid_step(self.state, 0, error, True, measurement_rate))
 
 
 class GainSchedule:

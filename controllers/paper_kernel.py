@@ -1,26 +1,29 @@
-"""The paper pilot as a compiled kernel: the same control law as :class:`PaperPilot`, on arrays.
+"""The paper pilot's control law, written once: numba kernels on packed arrays.
 
-The compiled simulation loop (:mod:`mjroll.loop`) calls a pilot through two C callbacks with
-the signature of :data:`mjroll._jit.PILOT_SIGNATURE`::
+This is the law of :class:`~controllers.paper_pilot.PaperPilot` (its module docstring
+describes it). The compiled simulation loop (:mod:`mjroll.loop`) calls it through two C
+callbacks with the signature of :data:`mjroll._jit.PILOT_SIGNATURE`::
 
     void reset(double *params, int64 n_params, double *state, int64 n_state,
                double *obs, double *cmd, double *ctl)
     void step(...same...)
 
-``obs``, ``cmd`` and ``ctl`` are the packed observation, command and controls
-(:mod:`mjroll.types`: ``O_*``, ``C_*``, ``K_*``). This module is the paper pilot's: its
-``params`` hold the gains (:data:`N_PARAMS` entries, ``G_*``), its ``state`` the blocks
-(PIDs, biodynamic filters, the acceleration filter) and the pilot's own variables.
+and the Python pilot (:class:`PaperPilot`'s ``reset``/``step``: the generic path of the loop,
+a plug-in's reference) calls the plain-Python bodies of the same functions,
+:func:`paper_reset` and :func:`paper_step` (numba's ``py_func``; the functions themselves with
+``MJROLL_NO_JIT=1``). ``tests/scenarios/test_compiled_loop.py`` flies the same takeoffs both
+ways and compares them.
 
-:func:`build` packs a constructed :class:`~controllers.paper_pilot.PaperPilot` (its gains, and
-the coefficients of its blocks, computed once by :mod:`controllers.blocks`) into the two
-arrays, so the kernel and the Python class fly the same law with the same numbers. The
-Python class stays the reference: ``tests/scenarios/test_compiled_loop.py`` flies both and
-compares them. The block kernels mirror :mod:`controllers.blocks` operation for operation
-(same order of floating-point operations), so the two agree to rounding.
+``obs``, ``cmd`` and ``ctl`` are the packed observation, command and controls
+(:mod:`mjroll.types`: ``O_*``, ``C_*``, ``K_*``). ``params`` hold the gains (:data:`N_PARAMS`
+entries, ``G_*``), ``state`` the pilot's own variables (``S_*``) and its blocks, packed one
+after another in the layouts of :mod:`controllers.blocks` (the acceleration low-pass, the seven
+PIDs, the four biodynamic filters), whose kernels (``pid_step``, ``filter_step``, ...) are the
+blocks' laws. :func:`build` designs the blocks from the gains (:mod:`controllers.blocks`, once)
+and packs both arrays.
 
 Layer: a pilot plug-in; it imports :mod:`mjroll.types`, :mod:`mjroll.units` and
-:mod:`mjroll._jit` only.
+:mod:`mjroll._jit` only (and its own blocks).
 """
 
 from __future__ import annotations
@@ -38,6 +41,12 @@ from mjroll.types import (
     O_YAW_RATE, PH_GROUND_ROLL, PH_REJECT,
 )
 from mjroll.units import G0
+
+from .blocks import (
+    F_N, FILTER_HEAD, LOWPASS_SIZE, P_GS, P_OMAX, P_OMIN, P_OUT, PID, PID_SIZE, BiodynamicFilter,
+    LowPass, clamp, filter_reset, filter_step, lowpass_reset, lowpass_step, pid_reset,
+    pid_step,
+)
 
 # ------------------------------------------------------------------ parameters (gains)
 (G_GAIN_RISE, G_GAIN_FALL,
@@ -88,32 +97,16 @@ _PARAM_KEYS = (
 
 # ------------------------------------------------------------------ state
 (S_AIRBORNE, S_LANDED, S_K, S_PITCH_TRIM, S_PITCH_CMD, S_SPEED_REF, S_ACCEL_REF,
- S_PITCH_GROUND, S_COLLECTIVE0, S_PEDAL_BIAS, S_LATERAL_BIAS, S_ACCEL_OUT, S_ACCEL_A,
- S_ACCEL_B) = range(14)
-# PID blocks (controllers.blocks.PID), PID_SIZE entries each from these bases
-(P_KP, P_KI, P_KD, P_OMIN, P_OMAX, P_ILO, P_IHI, P_A, P_B, P_DT, P_INVDT, P_GS, P_I, P_Z,
- P_OUT, P_SAT) = range(16)
-PID_SIZE = 16
-PID_NAMES = ("collective_pid", "speed_pid", "ground_pid", "pitch_pid", "roll_pid", "offset_pid",
-             "heading_pid")
-_PID0 = 14
+ S_PITCH_GROUND, S_COLLECTIVE0, S_PEDAL_BIAS, S_LATERAL_BIAS) = range(11)
+S_ACCEL = 11
+"""The acceleration low-pass (:class:`controllers.blocks.LowPass`, LOWPASS_SIZE entries)."""
+# the PIDs (controllers.blocks.PID), PID_SIZE entries each from these bases
+PID_NAMES = ("collective", "speed", "ground", "pitch", "roll", "offset", "heading")
+_PID0 = S_ACCEL + LOWPASS_SIZE
 B_COLLECTIVE, B_SPEED, B_GROUND, B_PITCH, B_ROLL, B_OFFSET, B_HEADING = (
     _PID0 + PID_SIZE * k for k in range(7))
-# biodynamic filters (controllers.blocks.BiodynamicFilter), FILTER_HEAD + n entries each
-(F_N, F_IDX, F_X1, F_X2, F_OUT, F_A11, F_A12, F_A21, F_A22, F_B1, F_B2, F_C1, F_C2, F_D, F_XS1,
- F_XS2) = range(16)
-FILTER_HEAD = 16
+# the four biodynamic filters (controllers.blocks.BiodynamicFilter), FILTER_HEAD + n entries
 FILTER0 = _PID0 + PID_SIZE * 7
-
-
-# ------------------------------------------------------------------ blocks
-@njit
-def _clamp(x, lo, hi):
-    if x < lo:
-        return lo
-    if x > hi:
-        return hi
-    return x
 
 
 @njit
@@ -127,88 +120,10 @@ def _min(a, b):
 
 
 @njit
-def pid_reset(s, b, output, error, rate):
-    g = s[b + P_GS]
-    i = output - g * s[b + P_KP] * error + g * s[b + P_KD] * rate
-    s[b + P_I] = _clamp(i, s[b + P_ILO], s[b + P_IHI])
-    s[b + P_Z] = error
-    s[b + P_OUT] = _clamp(output, s[b + P_OMIN], s[b + P_OMAX])
-    s[b + P_SAT] = 0.0
-
-
-@njit
-def pid_step(s, b, error, use_rate, rate):
-    g = s[b + P_GS]
-    z = s[b + P_Z]
-    z_new = s[b + P_A] * z + s[b + P_B] * error
-    s[b + P_Z] = z_new
-    if use_rate:
-        d_term = -g * s[b + P_KD] * rate
-    else:
-        d_term = g * s[b + P_KD] * (z_new - z) * s[b + P_INVDT]
-    i = s[b + P_I]
-    u_raw = g * s[b + P_KP] * error + i + d_term
-    di = g * s[b + P_KI] * error * s[b + P_DT]
-    if u_raw >= s[b + P_OMAX]:
-        u = s[b + P_OMAX]
-        s[b + P_SAT] = 1.0
-        if di > 0.0:
-            di = 0.0
-    elif u_raw <= s[b + P_OMIN]:
-        u = s[b + P_OMIN]
-        s[b + P_SAT] = 1.0
-        if di < 0.0:
-            di = 0.0
-    else:
-        u = u_raw
-        s[b + P_SAT] = 0.0
-    i += di
-    if i > s[b + P_IHI]:
-        i = s[b + P_IHI]
-    elif i < s[b + P_ILO]:
-        i = s[b + P_ILO]
-    s[b + P_I] = i
-    s[b + P_OUT] = u
-    return u
-
-
-@njit
 def filter_base(s, k):
-    n = int(s[FILTER0 + F_N])
+    """Where the ``k``-th biodynamic filter starts in the state."""
+    n = int(s[FILTER0 + F_N])   # the four filters are built alike: the same delay
     return FILTER0 + k * (FILTER_HEAD + n)
-
-
-@njit
-def filter_reset(s, b, value):
-    n = int(s[b + F_N])
-    for j in range(n):
-        s[b + FILTER_HEAD + j] = value
-    s[b + F_IDX] = 0.0
-    s[b + F_X1] = s[b + F_XS1] * value
-    s[b + F_X2] = s[b + F_XS2] * value
-    s[b + F_OUT] = value
-
-
-@njit
-def filter_step(s, b, u):
-    n = int(s[b + F_N])
-    if n:
-        i = int(s[b + F_IDX])
-        w = s[b + FILTER_HEAD + i]
-        s[b + FILTER_HEAD + i] = u
-        i += 1
-        s[b + F_IDX] = 0.0 if i == n else float(i)
-    else:
-        w = u
-    x1 = s[b + F_X1]
-    x2 = s[b + F_X2]
-    x1n = s[b + F_A11] * x1 + s[b + F_A12] * x2 + s[b + F_B1] * w
-    x2n = s[b + F_A21] * x1 + s[b + F_A22] * x2 + s[b + F_B2] * w
-    s[b + F_X1] = x1n
-    s[b + F_X2] = x2n
-    y = s[b + F_C1] * x1n + s[b + F_C2] * x2n + s[b + F_D] * w
-    s[b + F_OUT] = y
-    return y
 
 
 # ------------------------------------------------------------------ the pilot
@@ -224,7 +139,7 @@ def _scale(g, s, cmd):
 
 @njit
 def paper_reset(g, s, obs, cmd, ctl):
-    """:meth:`PaperPilot.reset` on the packed arrays (bumpless start)."""
+    """Start the paper pilot from the current state and controls (bumpless)."""
     s[S_SPEED_REF] = obs[O_AIRSPEED]
     s[S_ACCEL_REF] = 0.0
     s[S_K] = math.nan
@@ -245,7 +160,7 @@ def paper_reset(g, s, obs, cmd, ctl):
     pid_reset(s, B_HEADING, ctl[K_PEDAL], obs[O_YAW], 0.0)
     s[S_PEDAL_BIAS] = 0.0
     s[S_LATERAL_BIAS] = 0.0
-    s[S_ACCEL_OUT] = 0.0
+    lowpass_reset(s, S_ACCEL, 0.0)
     filter_reset(s, filter_base(s, 0), ctl[K_COLLECTIVE])
     filter_reset(s, filter_base(s, 1), ctl[K_LONGITUDINAL])
     filter_reset(s, filter_base(s, 2), ctl[K_LATERAL])
@@ -254,22 +169,28 @@ def paper_reset(g, s, obs, cmd, ctl):
 
 @njit
 def paper_step(g, s, obs, cmd, ctl):
-    """:meth:`PaperPilot.step` on the packed arrays (the same law, operation for operation)."""
+    """One step of the paper pilot: update ``ctl`` (the four controls and the brake) for the
+    next step from ``obs`` and ``cmd``."""
     _scale(g, s, cmd)
     dt = g[G_DT]
     phase = cmd[C_PHASE]
     on_ground = obs[O_ON_GROUND] > 0.5
 
     # ---- collective: torque tracking, hand-rate limited
+    # the hand-rate limit is a moving output limit of the PID, so that its conditional
+    # integration stops while the hand is rate-limited (no wind-up, small overshoot)
     b = B_COLLECTIVE
     prev = s[b + P_OUT]
     s[b + P_OMIN] = _max(g[G_CO_MIN], prev - g[G_CO_RATE] * dt)
     s[b + P_OMAX] = _min(g[G_CO_MAX], prev + g[G_CO_RATE] * dt)
+    # Nr awareness: a drooping rotor (engines at their limit) lowers the collective too
     droop = obs[O_ROTOR_SPEED] - g[G_CO_NR_REF]
     nr_term = g[G_CO_NR_GAIN] * droop if droop < 0.0 else 0.0
     error = cmd[C_TORQUE] - obs[O_TORQUE] + nr_term
     rejecting = phase == PH_REJECT
     if rejecting and (on_ground or s[S_LANDED] != 0.0):
+        # rejected takeoff on the runway: the collective goes down to flat pitch at the hand
+        # rate (and stays there), then the brakes go on
         s[S_LANDED] = 1.0
         coll = _max(g[G_RJ_FLAT], prev - g[G_CO_RATE] * dt)
         pid_reset(s, b, coll, 0.0, 0.0)
@@ -277,20 +198,31 @@ def paper_step(g, s, obs, cmd, ctl):
             ctl[K_BRAKE] = 1.0
     else:
         if phase == PH_GROUND_ROLL and on_ground:
+            # keep the wheels on the runway until V_LO: where P_GR would lift a light
+            # aircraft off, the weight on the wheels, not the torque, sets the collective (the
+            # smaller of the two errors wins: an override on the same integrator)
             wow_error = g[G_CO_WOW_GAIN] * (obs[O_WEIGHT_ON_WHEELS] - g[G_CO_WOW_MIN])
             if wow_error < error:
                 error = wow_error
         elif rejecting:
+            # a roll-on landing on the one engine: the collective flies a sink rate that falls
+            # with the wheel height (the flare); the torque of the one engine is the limit
+            # (once it is exceeded, its error takes over)
             sink = obs[O_WHEEL_MIN] / g[G_RJ_FLARE_TC]
             sink = _min(g[G_RJ_MAX_SINK], _max(g[G_RJ_TD_SINK], sink))
             climb_error = g[G_RJ_CLIMB_GAIN] * (-sink - obs[O_CLIMB_RATE]) + nr_term
             if obs[O_WHEEL_MIN] > g[G_RJ_CUSHION]:
                 error = error if (error < 0.0 and error < climb_error) else climb_error
             else:
+                # the cushion: close to the runway the pilot pulls against the sink whatever
+                # the torque, with the rotor's energy (Nr droops)
                 error = climb_error
         coll = pid_step(s, b, error, False, 0.0)
 
     # ---- longitudinal
+    # The speed reference: on the runway it follows the aircraft (the stick holds the disc
+    # tilt there, the acceleration is what the physics gives); airborne it moves toward the
+    # target at a limited acceleration (brisk in the one-engine recovery).
     landed = s[S_LANDED] != 0.0
     if phase == PH_GROUND_ROLL or (rejecting and landed):
         s[S_SPEED_REF] = obs[O_AIRSPEED]
@@ -303,6 +235,8 @@ def paper_step(g, s, obs, cmd, ctl):
                      else g[G_LO_VY_ACCEL])
         else:
             a_lim = g[G_LO_CLIMB_ACCEL]
+        # the acceleration is taken off smoothly before the target (at most the jerk limit):
+        # a_ref = min(a_lim, sqrt(2 j |V_target - V_ref|))
         dv = cmd[C_SPEED] - s[S_SPEED_REF]
         a_ref = _min(a_lim, math.sqrt(2.0 * g[G_LO_SPEED_JERK] * abs(dv)))
         step = a_ref * dt
@@ -312,17 +246,22 @@ def paper_step(g, s, obs, cmd, ctl):
         s[S_SPEED_REF] += step
         s[S_ACCEL_REF] = step / dt
     e_v = s[S_SPEED_REF] - obs[O_AIRSPEED]
+    # desired acceleration: the reference's own plus a PI correction of the speed error
     a_des = s[S_ACCEL_REF] + pid_step(s, B_SPEED, e_v, False, 0.0)
-    accel = s[S_ACCEL_A] * s[S_ACCEL_OUT] + s[S_ACCEL_B] * obs[O_ACCEL]
-    s[S_ACCEL_OUT] = accel
+    accel = lowpass_step(s, S_ACCEL, obs[O_ACCEL])
     tc, limit = g[G_LO_PITCH_TC], g[G_LO_PITCH_RATE_LIMIT]
     if rejecting and landed:
+        # braking on the runway: the stick holds the attitude the aircraft had at brake
+        # release, so the tail wheel stays loaded and the nose does not pitch over
         if s[S_AIRBORNE] == 0.0:  # rejected in the ground roll: bumpless hand-over
             s[S_AIRBORNE] = 1.0
             pid_reset(s, B_PITCH, s[B_GROUND + P_OUT], 0.0, 0.0)
-        q_cmd = _clamp((s[S_PITCH_GROUND] - obs[O_PITCH]) / tc, -limit, limit)
+        q_cmd = clamp((s[S_PITCH_GROUND] - obs[O_PITCH]) / tc, -limit, limit)
         lon = pid_step(s, B_PITCH, obs[O_PITCH_RATE] - q_cmd, False, 0.0)
     elif on_ground and phase == PH_GROUND_ROLL:
+        # on the runway the gear holds the attitude: the pilot pushes the stick forward to
+        # hold the disc at a forward tilt, moving it further as the speed grows to cancel the
+        # tip-back of the flapping ([PAPER] V, Fig. 5c); PI on the tilt error
         if s[S_AIRBORNE] != 0.0:  # touched down again: bumpless hand-back
             s[S_AIRBORNE] = 0.0
             pid_reset(s, B_GROUND, s[B_PITCH + P_OUT], 0.0, 0.0)
@@ -334,6 +273,10 @@ def paper_step(g, s, obs, cmd, ctl):
                 1.0 + g[G_LO_GROUND_TILT_GAIN] * (cmd[C_TORQUE] / obs[O_TORQUE] - 1.0)))
         lon = pid_step(s, B_GROUND, tilt - obs[O_DISC_TILT], False, 0.0)
     else:
+        # The attitude that gives zero acceleration is estimated all the time from what the
+        # aircraft does, theta + a/g low-passed (small angles: a = -g (theta - theta_0)): the
+        # disturbance compensation of [PAPER] III (wind, slope, weight), and no reference
+        # latched at a transient value.
         trim_seen = obs[O_PITCH] + accel / G0
         if s[S_AIRBORNE] == 0.0:  # bumpless hand-over to the attitude loops
             s[S_AIRBORNE] = 1.0
@@ -341,26 +284,30 @@ def paper_step(g, s, obs, cmd, ctl):
             s[S_PITCH_CMD] = obs[O_PITCH]
             pid_reset(s, B_PITCH, s[B_GROUND + P_OUT], 0.0, 0.0)
         s[S_PITCH_TRIM] += (trim_seen - s[S_PITCH_TRIM]) * g[G_TRIM_BLEND]
-        target = s[S_PITCH_TRIM] - a_des / G0
+        target = s[S_PITCH_TRIM] - a_des / G0   # the attitude that gives a_des
         if cmd[C_OEI] > 0.5:
             sink = -obs[O_CLIMB_RATE] - g[G_LO_ROD_LIMIT]
             if sink > 0.0:
                 target += g[G_LO_ROD_GAIN] * sink
         pitch_max = g[G_RJ_MAX_PITCH] if rejecting else g[G_LO_PITCH_MAX]
-        target = _clamp(target, g[G_LO_PITCH_MIN], pitch_max)
+        target = clamp(target, g[G_LO_PITCH_MIN], pitch_max)
+        # the pilot moves the attitude toward it at a limited rate (technique): a pitch-rate
+        # command that closes the attitude error with a time constant, never faster than the
+        # rate limit; the cyclic works the rate error (PI: it finds the trim cyclic)
         s[S_PITCH_CMD] = target
-        q_cmd = _clamp((target - obs[O_PITCH]) / tc, -limit, limit)
+        q_cmd = clamp((target - obs[O_PITCH]) / tc, -limit, limit)
         lon = pid_step(s, B_PITCH, obs[O_PITCH_RATE] - q_cmd, False, 0.0)
 
     # ---- lateral: centreline offset -> roll -> lateral cyclic
     if on_ground and (phase == PH_GROUND_ROLL or rejecting):
+        # on the runway the tyres hold the aircraft: a firmer hand on the drift
         roll_des = (g[G_LA_GROUND_OFFSET_KP] * obs[O_Y]
                     - g[G_LA_GROUND_DRIFT_KD] * obs[O_LATERAL_SPEED]
                     + pid_step(s, B_OFFSET, obs[O_Y], False, 0.0))
     else:
         roll_des = (pid_step(s, B_OFFSET, obs[O_Y], False, 0.0)
                     - g[G_LA_DRIFT_KD] * obs[O_LATERAL_SPEED])
-    roll_des = _clamp(roll_des, -g[G_LA_ROLL_LIMIT], g[G_LA_ROLL_LIMIT])
+    roll_des = clamp(roll_des, -g[G_LA_ROLL_LIMIT], g[G_LA_ROLL_LIMIT])
     lat = pid_step(s, B_ROLL, roll_des - obs[O_ROLL], True, obs[O_ROLL_RATE])
     lat += g[G_LA_COUPLING] * (coll - s[S_COLLECTIVE0])
 
@@ -370,11 +317,11 @@ def paper_step(g, s, obs, cmd, ctl):
     ped += g[G_DI_COUPLING] * (coll - s[S_COLLECTIVE0])
 
     # ---- biodynamic filter on every channel, then the control limits
-    ctl[K_COLLECTIVE] = _clamp(filter_step(s, filter_base(s, 0), coll), g[G_CO_MIN], g[G_CO_MAX])
-    ctl[K_LONGITUDINAL] = _clamp(filter_step(s, filter_base(s, 1), lon), g[G_LO_MIN],
+    ctl[K_COLLECTIVE] = clamp(filter_step(s, filter_base(s, 0), coll), g[G_CO_MIN], g[G_CO_MAX])
+    ctl[K_LONGITUDINAL] = clamp(filter_step(s, filter_base(s, 1), lon), g[G_LO_MIN],
                                  g[G_LO_MAX])
-    ctl[K_LATERAL] = _clamp(filter_step(s, filter_base(s, 2), lat), g[G_LA_MIN], g[G_LA_MAX])
-    ctl[K_PEDAL] = _clamp(filter_step(s, filter_base(s, 3), ped), g[G_DI_MIN], g[G_DI_MAX])
+    ctl[K_LATERAL] = clamp(filter_step(s, filter_base(s, 2), lat), g[G_LA_MIN], g[G_LA_MAX])
+    ctl[K_PEDAL] = clamp(filter_step(s, filter_base(s, 3), ped), g[G_DI_MIN], g[G_DI_MAX])
 
 
 # ------------------------------------------------------------------ C callbacks
@@ -398,36 +345,46 @@ def callbacks():
 
 
 # ------------------------------------------------------------------ packing
-def build(pilot) -> tuple[np.ndarray, np.ndarray]:
-    """``(params, state)`` of a constructed :class:`PaperPilot`: its gains and the
-    coefficients of its blocks (the state is reset by :func:`paper_reset` at the start)."""
-    gains = pilot.gains
+def design(gains, dt):
+    """The paper pilot's blocks from its gains (:func:`controllers.paper_pilot.load_gains`):
+    ``(pids, filters, accel)``: the seven PIDs in the order of :data:`PID_NAMES`, the four
+    biodynamic filters (collective, longitudinal, lateral, pedal) and the acceleration
+    low-pass."""
+    f = gains["biodynamic_filter"]
+    filters = [BiodynamicFilter(dt, f["tau_p"], f["t_lead"], f["t_lag_i"], f["t_lag_n"])
+               for _ in range(4)]
+    c, lo, la, di = gains["collective"], gains["longitudinal"], gains["lateral"], gains["directional"]
+    pids = (
+        PID(dt, c["kp"], c["ki"], c["kd"], c["min"], c["max"], integrator_limit=c["max"]),
+        PID(dt, lo["speed_kp"], lo["speed_ki"], 0.0, -3.0, 3.0, integrator_limit=1.0),
+        PID(dt, lo["ground_kp"], lo["ground_ki"], 0.0, lo["min"], lo["max"]),
+        # inner loop: a pitch-rate command toward the attitude flown, PI on the rate error
+        PID(dt, lo["pitch_rate_kp"], lo["pitch_rate_ki"], 0.0, lo["min"], lo["max"]),
+        PID(dt, la["roll_kp"], la["roll_ki"], la["roll_kd"], la["min"], la["max"]),
+        PID(dt, la["offset_kp"], la["offset_ki"], 0.0, -la["roll_limit"], la["roll_limit"]),
+        PID(dt, di["heading_kp"], di["heading_ki"], di["heading_kd"], di["min"], di["max"]),
+    )
+    return pids, filters, LowPass(dt, 0.5)
+
+
+def build(gains, dt: float, gain_scale: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(params, state)`` of the paper pilot: its gains [SI], the time step ``dt`` [s] and
+    the global ``gain_scale`` [-], and its blocks designed by :func:`design`, packed (the
+    state is reset by :func:`paper_reset` at the start)."""
+    dt, gain_scale = float(dt), float(gain_scale)
+    pids, filters, accel = design(gains, dt)
     gp = np.zeros(N_PARAMS)
     for index, section, key in _PARAM_KEYS:
         gp[index] = gains[section][key]
-    gp[G_DT] = pilot.dt
-    gp[G_GAIN_SCALE] = pilot.gain_scale
-    gp[G_TRIM_BLEND] = pilot._trim_blend
-    n = pilot.filters[0].delay_samples
-    if any(f.delay_samples != n for f in pilot.filters):
-        raise ValueError("the four biodynamic filters must have the same delay")
-    gs = np.zeros(FILTER0 + 4 * (FILTER_HEAD + n))
+    gp[G_DT] = dt
+    gp[G_GAIN_SCALE] = gain_scale
+    gp[G_TRIM_BLEND] = min(1.0, dt / gains["longitudinal"]["trim_time_constant"])
+    size = filters[0].state.shape[0]       # the four are built alike: the same delay
+    gs = np.zeros(FILTER0 + 4 * size)
     gs[S_K] = math.nan
-    gs[S_ACCEL_A], gs[S_ACCEL_B] = pilot.accel_filter._a, pilot.accel_filter._b
-    for j, name in enumerate(PID_NAMES):
-        pid = getattr(pilot, name)
-        b = _PID0 + PID_SIZE * j
-        gs[b + P_KP], gs[b + P_KI], gs[b + P_KD] = pid.kp, pid.ki, pid.kd
-        gs[b + P_OMIN], gs[b + P_OMAX] = pid.out_min, pid.out_max
-        gs[b + P_ILO], gs[b + P_IHI] = pid._i_lo, pid._i_hi
-        gs[b + P_A], gs[b + P_B] = pid._a, pid._b
-        gs[b + P_DT], gs[b + P_INVDT] = pid.dt, pid._inv_dt
-        gs[b + P_GS] = pid.gain_scale
-    for k, f in enumerate(pilot.filters):
-        b = FILTER0 + k * (FILTER_HEAD + n)
-        gs[b + F_N] = n
-        for slot, attr in ((F_A11, "_a11"), (F_A12, "_a12"), (F_A21, "_a21"), (F_A22, "_a22"),
-                           (F_B1, "_b1"), (F_B2, "_b2"), (F_C1, "_c1"), (F_C2, "_c2"),
-                           (F_D, "_d"), (F_XS1, "_xs1"), (F_XS2, "_xs2")):
-            gs[b + slot] = getattr(f, attr)
+    gs[S_ACCEL:S_ACCEL + LOWPASS_SIZE] = accel.state
+    for j, pid in enumerate(pids):
+        gs[_PID0 + PID_SIZE * j:_PID0 + PID_SIZE * (j + 1)] = pid.state
+    for k, flt in enumerate(filters):
+        gs[FILTER0 + k * size:FILTER0 + (k + 1) * size] = flt.state
     return gp, gs
