@@ -125,3 +125,42 @@ def test_the_compiled_history_row_is_the_python_recorders(until):
     py_func(loop.record_row)(python, s.time, veh.data.qpos, veh.data.qvel, *rec)
     np.testing.assert_allclose(compiled, recorder.buffer[0], rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(python, recorder.buffer[0], rtol=1e-12, atol=1e-12)
+
+
+class TinyPilot:
+    """A plug-in pilot written here (no ``kernel()``: the loop's generic path calls it from
+    Python): the collective rises at a fixed rate from where it starts, the rest is centred."""
+
+    RATE = 0.02   # [rad/s]
+
+    def __init__(self, dt, gain_scale, gains_file):
+        self.dt, self.seen = dt, []
+
+    def reset(self, obs, command, controls):
+        self.t0, self.c0 = obs.time, controls.collective
+
+    def step(self, obs, command, controls):
+        self.seen.append(obs.time)
+        controls.collective = self.c0 + self.RATE * (obs.time - self.t0)
+        controls.longitudinal = controls.lateral = controls.pedal = 0.0
+
+
+def test_a_plug_in_pilot_flies_through_the_generic_path(monkeypatch):
+    """``module:Class`` with the opt-in: the loop calls the pilot at its rate, and the controls
+    it sets are the ones flown."""
+    from mjroll import pilots
+
+    monkeypatch.setenv(pilots.ALLOW_CODE_ENV, "1")
+    sc = config.load_scenario(config.builtin_scenario_path("paper_fig5"),
+                              overrides=[f"pilot.controller={__name__}:TinyPilot"])
+    s = sim.Simulation(sc)
+    assert not s.advance(until=3.0)
+    pilot, proc = s.procedure.pilot, s.procedure
+    assert type(pilot).__name__ == "TinyPilot" and proc.kernel is None
+    seen = np.array(pilot.seen)
+    assert len(seen) >= 2.9 / pilot.dt
+    np.testing.assert_allclose(np.diff(seen), pilot.dt, rtol=0, atol=1e-9)
+    assert s.flight.controls.collective == pytest.approx(
+        pilot.c0 + TinyPilot.RATE * (seen[-1] - pilot.t0), rel=0, abs=1e-12)
+    flown = s.recorder.arrays()["collective"]     # the history: what the aircraft flew
+    assert flown[-1] > flown[0] and np.all(np.diff(flown) >= 0.0)
