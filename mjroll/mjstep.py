@@ -64,8 +64,9 @@ __all__ = ["MODE_ENV", "TESTED", "MjStepError", "Stepper", "stepper", "handles",
 
 MODE_ENV = "MJROLL_MJSTEP"
 MODES = ("auto", "c", "python")
-TESTED = ">=3.3,<4.3"
-"""The MuJoCo versions the fast path is tested with (the same as ``pyproject.toml``)."""
+TESTED = ">=4.0,<4.3"
+"""The MuJoCo versions mjroll is tested with (4.0.0, 4.0.1, 4.1.0, 4.2.0): ``pyproject.toml``'s
+requirement (``tests/unit/test_mjstep.py`` checks that the two agree)."""
 
 
 class MjStepError(RuntimeError):

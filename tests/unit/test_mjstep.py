@@ -189,3 +189,19 @@ def test_without_numba_the_loop_steps_with_mujoco_from_python():
                          cwd=os.path.dirname(__file__), timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "ok"
+
+
+def test_the_tested_range_is_the_one_required():
+    """pyproject.toml requires the MuJoCo versions mjstep names as tested, and this one is
+    among them."""
+    import tomllib
+    from pathlib import Path
+
+    from packaging.specifiers import SpecifierSet
+
+    pyproject = Path(__file__).resolve().parents[2] / "pyproject.toml"
+    if not pyproject.is_file():  # pragma: no cover - tests run from an unpacked sdist only
+        return
+    deps = tomllib.loads(pyproject.read_text())["project"]["dependencies"]
+    assert f"mujoco{mjstep.TESTED}" in deps
+    assert mujoco.__version__ in SpecifierSet(mjstep.TESTED)
