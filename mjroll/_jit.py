@@ -4,6 +4,9 @@ Force-model kernels are written as plain functions of floats (``math`` only, no 
 allocation) so that they run as ordinary Python and compile unchanged with numba's nopython
 mode. ``njit`` compiles when numba is importable and ``MJROLL_NO_JIT`` is unset; otherwise it
 returns the function untouched, which is the reference implementation the tests compare with.
+With ``MJROLL_NO_JIT=1`` the whole takeoff loop is plain Python too, the paper pilot runs its
+kernels' Python bodies, and MuJoCo is stepped with ``mujoco.mj_step`` (:mod:`mjroll.mjstep`).
+The flag is read once, at import.
 """
 
 import os
