@@ -1,10 +1,13 @@
 """The compiled takeoff loop against the Python pilot (the generic path), and its snapshots.
 
-The reference is independent code: the paper pilot as a Python class
-(controllers/paper_pilot.py, on controllers/blocks.py) called back from the loop whenever it is
-due, against its compiled port (controllers/paper_kernel.py) called inside the loop. They must
-fly the same takeoff to floating-point reordering: the same events and distances within a
-millimetre-scale tolerance.
+The paper pilot's law is written once (controllers/paper_kernel.py on controllers/blocks.py).
+Flown compiled, the loop calls its C callback between steps; flown as the Python pilot
+(PaperPilot without ``kernel()``), the loop stops whenever the pilot is due, the observation
+and command go out as dataclasses, PaperPilot runs the plain-Python body of the same functions
+on them and the controls come back. The two must fly the same takeoff to floating-point
+reordering: the same events and distances within a millimetre-scale tolerance. That checks
+the generic path (the copies both ways, the re-entry, the rate) and the compiled code against
+Python's semantics of the same source. A plug-in pilot written here flies the generic path too.
 """
 
 import numpy as np
