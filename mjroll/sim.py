@@ -538,7 +538,7 @@ class Takeoff(Procedure):
 
     def fly_setup(self, recorder, every, t0, x0, max_distance) -> None:
         """Build the run state of the compiled loop (:class:`mjroll.loop.RunState`, once)."""
-        from mjroll import loop
+        from mjroll import loop, mjstep
         from mjroll.layout import LOOP_FLOATS, LOOP_INTS
 
         veh, fl = self.vehicle, self.flight
@@ -548,8 +548,7 @@ class Takeoff(Procedure):
         li[loop.LI_PILOT_EVERY], li[loop.LI_EVERY] = self.pilot_every, every
         li[loop.LI_REC_N], li[loop.LI_WARN_TOTAL] = recorder.n, veh.warning_total
         li[loop.LI_EXTERNAL] = 0 if self.kernel is not None else 1
-        li[loop.LI_MJ_STEP] = loop.MJ_STEP_ADDRESS
-        li[loop.LI_MODEL], li[loop.LI_DATA] = m._address, d._address
+        li[loop.LI_MJ_STEP], li[loop.LI_MODEL], li[loop.LI_DATA] = mjstep.handles(m, d)
         li[loop.LI_RQ] = vk.root_qpos
         if self.kernel is not None:
             li[loop.LI_PILOT] = loop.pilot_address(self.kernel.step)
