@@ -55,16 +55,13 @@ K_G (ground-effect factor), S (body->shaft rotation), r (site position from the 
 
 from __future__ import annotations
 
+import difflib
 import functools
 import math
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
-import yaml
-
-# libyaml's parser when it is there (5-10x faster than the pure-Python one; same results)
-_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 from mjroll._jit import njit
 from mjroll.frames import rotation_entries
@@ -80,7 +77,9 @@ from mjroll.rotor import (
     OUT_MU, OUT_MX, OUT_MY, OUT_MZ, OUT_POWER, OUT_SIZE, OUT_T, OUT_VI, P_RADIUS, P_TWIST,
     RotorParams, TailFinParams, rotor_kernel, tail_rotor_fin_correction,
 )
-from mjroll.params import UNIT_SUFFIXES, parameter
+from mjroll import yamlio
+from mjroll.errors import InputDataError, show
+from mjroll.params import SIGN, UNIT_SUFFIXES, parameter, sign_ok
 
 RHO0 = 1.225  # [kg/m^3] ISA sea-level density (calibrated airspeed)
 
@@ -400,8 +399,13 @@ def flight_wrench(qpos, qvel, rq, rv, wind, st, ctl, geo, p_main, p_tail, p_fus,
 
 
 # =========================================================================== data file
-class AircraftDataError(ValueError):
+class AircraftDataError(InputDataError):
     """A bad aircraft data file: the message names the file, key, value and what is allowed."""
+
+
+_SECTIONS = ("main_rotor", "tail_rotor", "tail_rotor_fin_interaction", "fuselage", "download",
+             "wing", "stabilator", "fin", "wake", "ground_effect_surfaces", "engine", "drive")
+"""The sections of a force data file (each required, no other allowed)."""
 
 
 # Documentation-only keys: kept in the file for the reader; checked elsewhere (the shaft tilt
@@ -499,7 +503,7 @@ def default_aircraft_path() -> Path:
 def _section(raw, name, path):
     sec = raw.get(name)
     if not isinstance(sec, dict):
-        raise AircraftDataError(f"{path}: section '{name}' is missing or not a mapping")
+        raise AircraftDataError(file=path, key=name, allowed="section missing or not a mapping")
     return sec
 
 
@@ -507,10 +511,10 @@ def _entry_value(path, section, key, entry, provenance):
     where = f"{path}: {section}.{key}"
     if not isinstance(entry, dict) or "value" not in entry:
         raise AircraftDataError(f"{where}: expected a mapping with 'value', 'grade' and "
-                                f"'source', got {entry!r}")
+                                f"'source', got {show(entry)}")
     grade = entry.get("grade")
     if grade not in _GRADES:
-        raise AircraftDataError(f"{where}: grade {grade!r} is not one of A, B, C, E")
+        raise AircraftDataError(f"{where}: grade {show(grade)} is not one of A, B, C, E")
     if "source" not in entry:
         raise AircraftDataError(f"{where}: no 'source'")
     if grade == "E" and not ("why" in entry or "calibrated_to" in entry):
@@ -552,7 +556,7 @@ def _missing_message(path, section, f):
 def _convert(path, section, key, f, value, factor):
     """The SI value of one entry after checking it against the field's kind."""
     kind = f.metadata["kind"]
-    where = f"{path}: {section}.{key}: value {value!r}; allowed:"
+    where = f"{path}: {section}.{key}: value {show(value)}; allowed:"
     if kind == "choice":
         if value not in f.metadata["choices"]:
             raise AircraftDataError(f"{where} {', '.join(f.metadata['choices'])}")
@@ -564,10 +568,15 @@ def _convert(path, section, key, f, value, factor):
     if kind == "integer":
         if isinstance(value, bool) or not isinstance(value, int):
             raise AircraftDataError(f"{where} a whole number")
+        if not sign_ok(f.name, value):
+            raise AircraftDataError(f"{where} a whole number {SIGN[f.name]}")
         return value
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise AircraftDataError(f"{where} a finite number")
-    return value * factor
+    si = value * factor
+    if not sign_ok(f.name, si):
+        raise AircraftDataError(f"{where} a number {SIGN[f.name]} ({f.metadata['doc']})")
+    return si
 
 
 def _fields_from(path, sec, section, cls, provenance, skip=()):
@@ -591,8 +600,10 @@ def _fields_from(path, sec, section, cls, provenance, skip=()):
                     f"{path}: {section}.{key} is not a known parameter: the unit suffix does "
                     f"not fit {f.name} ({f.metadata['doc']}); allowed: {', '.join(accepted)}")
             allowed = [data_key(f) for f in fields(cls)] + sorted(info)
+            close = difflib.get_close_matches(str(key), list(keys) + sorted(info), n=1)
+            hint = f"did you mean '{close[0]}'? " if close else ""
             raise AircraftDataError(
-                f"{path}: {section}.{key} is not a known parameter; allowed: "
+                f"{path}: {section}.{key} is not a known parameter; {hint}allowed: "
                 f"{', '.join(allowed)} (or the same quantity in another unit listed in "
                 "mjroll.params.UNIT_SUFFIXES)")
         f, factor = keys[key]
@@ -655,8 +666,11 @@ def load_aircraft_data(path=None) -> AircraftData:
     Every entry is ``{value, grade, source}``; grade-E entries also carry ``why`` or
     ``calibrated_to``. Keys carry their unit suffix and are converted to SI here. Every field
     of every parameter class must be in the file (the code supplies no default); a missing,
-    unknown or repeated key, a bad value or a bad grade is an :class:`AircraftDataError` that
-    names the file, the key, the value and what is allowed.
+    unknown or repeated key, an unknown section, a bad value (not finite, or of the wrong
+    sign for the quantity: :data:`mjroll.params.SIGN`) or a bad grade is an
+    :class:`AircraftDataError` that names the file, the key, the value and what is allowed.
+    The file is read with the strict reader (:mod:`mjroll.yamlio`: no duplicate keys, no
+    aliases, ``1e6`` a number).
     """
     path = Path(path) if path is not None else default_aircraft_path()
     try:
@@ -670,14 +684,17 @@ def load_aircraft_data(path=None) -> AircraftData:
 @functools.lru_cache(maxsize=16)
 def _load_aircraft_data(name: str, mtime_ns: int, size: int) -> AircraftData:
     path = Path(name)
-    try:
-        raw = yaml.load(path.read_text(), Loader=_YAML_LOADER)
-    except OSError as exc:
-        raise AircraftDataError(f"{path}: cannot read ({exc.strerror})") from None
-    except yaml.YAMLError as exc:
-        raise AircraftDataError(f"{path}: not valid YAML ({exc})") from None
+    raw = yamlio.read_yaml(path, str(path), AircraftDataError)
     if not isinstance(raw, dict):
-        raise AircraftDataError(f"{path}: expected a mapping of sections")
+        raise AircraftDataError(file=path, allowed="expected a mapping of the sections "
+                                + ", ".join(_SECTIONS))
+    for section in raw:
+        if section not in _SECTIONS:
+            close = difflib.get_close_matches(str(section), _SECTIONS, n=1)
+            hint = f"did you mean '{close[0]}'? " if close else ""
+            raise AircraftDataError(file=path, key=str(section),
+                                    allowed=f"unknown section; {hint}allowed: "
+                                            + ", ".join(_SECTIONS))
     prov: dict = {}
 
     def params(section, cls):

@@ -70,15 +70,16 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
+from mjroll import yamlio
 from mjroll._jit import njit
 from mjroll.atmosphere import SEA_LEVEL_PRESSURE
+from mjroll.errors import InputDataError, show
+from mjroll.suffixes import factor as _si
 
 GRADES = ("A", "B", "C", "E")
 
 
-class GearDataError(ValueError):
+class GearDataError(InputDataError):
     """A bad gear data file: the message names the file, the key, the value and what is allowed."""
 
 
@@ -287,9 +288,9 @@ _SECTIONS = {
         "rolling_friction": ("rolling_friction", 1.0, 0.0, 0.2),
     }, RunwayParams),
     "limits": ({
-        "touchdown_sink_rate_ft_s": ("touchdown_sink_rate", 0.3048, 1.0, 50.0),
-        "tire_load_main_lbf": ("tire_load_main", 4.4482216152605, 1e2, 1e6),
-        "tire_load_tail_lbf": ("tire_load_tail", 4.4482216152605, 1e2, 1e6),
+        "touchdown_sink_rate_ft_s": ("touchdown_sink_rate", _si("_ft_s"), 1.0, 50.0),
+        "tire_load_main_lbf": ("tire_load_main", _si("_lbf"), 1e2, 1e6),
+        "tire_load_tail_lbf": ("tire_load_tail", _si("_lbf"), 1e2, 1e6),
     }, GearLimits),
 }
 
@@ -308,11 +309,11 @@ def _nearest(key, allowed):
 
 def _entry(path, where, entry, provenance):
     if not isinstance(entry, dict) or "value" not in entry:
-        raise GearDataError(f"{path}: {where} = {entry!r}: expected a mapping with 'value', "
+        raise GearDataError(f"{path}: {where} = {show(entry)}: expected a mapping with 'value', "
                             "'grade' and 'source'")
     grade = entry.get("grade")
     if grade not in GRADES:
-        raise GearDataError(f"{path}: {where}.grade = {grade!r}: allowed: A, B, C, E")
+        raise GearDataError(f"{path}: {where}.grade = {show(grade)}: allowed: A, B, C, E")
     if not entry.get("source"):
         raise GearDataError(f"{path}: {where}: no 'source'")
     if grade == "E" and not (entry.get("why") or entry.get("calibrated_to")):
@@ -343,12 +344,7 @@ def load_gear_data(path=None) -> GearData:
 @functools.lru_cache(maxsize=16)
 def _load_gear_data(name: str, stamp: int) -> GearData:
     path = Path(name)
-    try:
-        raw = yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
-    except OSError as exc:
-        raise GearDataError(f"{path}: cannot read ({exc.strerror})") from None
-    except yaml.YAMLError as exc:
-        raise GearDataError(f"{path}: not valid YAML ({exc})") from None
+    raw = yamlio.read_yaml(path, str(path), GearDataError)
     if not isinstance(raw, dict):
         raise GearDataError(f"{path}: expected a mapping of sections {', '.join(_SECTIONS)}")
     for section in raw:
@@ -371,7 +367,7 @@ def _load_gear_data(name: str, stamp: int) -> GearData:
             value = _entry(path, where, sec[key], provenance)
             if (isinstance(value, bool) or not isinstance(value, (int, float))
                     or not math.isfinite(value) or not lo <= value <= hi):
-                raise GearDataError(f"{path}: {where} = {value!r}: allowed a number from "
+                raise GearDataError(f"{path}: {where} = {show(value)}: allowed a number from "
                                     f"{lo:g} to {hi:g}")
             kwargs[name] = float(value) * factor
         built[section] = cls(**kwargs)

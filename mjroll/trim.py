@@ -329,7 +329,8 @@ def cached_derived_speeds(vehicle, data, gross_mass, pressure_altitude, temperat
     pressure altitude and temperature, and the source of the modules that compute them. It
     lives in this process and, as one small JSON file per key, in the cache folder of
     :func:`mjroll.vehicle._cache_dir` (``MJROLL_CACHE_DIR``; ``MJROLL_NO_CACHE=1`` turns
-    both off). A failed trim is not cached (it raises each time).
+    both off). A failed trim is not cached (it raises each time). A cache file that is not
+    exactly these keys with finite numbers is ignored and rewritten.
     """
     import hashlib
     import json
@@ -349,12 +350,20 @@ def cached_derived_speeds(vehicle, data, gross_mass, pressure_altitude, temperat
     folder = None if off else _cache_dir()
     path = folder / f"speeds-{key}.json" if folder is not None else None
     if path is not None and path.is_file():
+        # a cache file is input too: only an object of exactly these keys with finite
+        # numbers is used; anything else (NaN, text, other keys, a torn write) is ignored and
+        # rewritten below
+        def refuse_constant(name):
+            raise ValueError(f"non-finite number {name}")
+
         try:
-            got = json.loads(path.read_text())
-            if set(got) == set(_SPEED_KEYS):
+            got = json.loads(path.read_text(encoding="utf-8"), parse_constant=refuse_constant)
+            if (isinstance(got, dict) and set(got) == set(_SPEED_KEYS)
+                    and all(type(v) in (int, float) and math.isfinite(v) for v in got.values())):
+                got = {k: float(got[k]) for k in _SPEED_KEYS}
                 _MEMO[key] = got
                 return dict(got)
-        except (OSError, ValueError):
+        except (OSError, ValueError, RecursionError):
             pass
     trimmer = Trimmer(gross_mass, pressure_altitude, temperature, data=data, vehicle=vehicle)
     d = trimmer.derived_speeds(power_curve_speeds=[])

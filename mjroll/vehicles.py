@@ -21,33 +21,47 @@ wheel) with a manifest ``vehicle.yaml``::
 
 Nothing about an aircraft lives in code: a second helicopter is a new folder (and tests). An
 unknown ``vehicle.model`` is an error that lists the ones available; a manifest that lacks a
-key, or names a file that does not exist, is an error naming the manifest, the key and what
-is allowed (:class:`VehicleError`).
+key, has an unknown one, names a file that does not exist or a scene without the MJCF names
+the code needs (:data:`mjroll.mjcf_contract.REQUIRED_NAMES`) is an error naming the
+manifest, the key, the value and what is allowed (:class:`VehicleError`, an
+:class:`mjroll.errors.InputDataError`). The manifest is read with the strict reader
+(:mod:`mjroll.yamlio`).
 
-Layer 3 (beside config): reads YAML, never imports mujoco.
+Vehicles are looked up first in the folders of the environment variable
+``MJROLL_VEHICLES_DIR`` (``os.pathsep``-separated; each holds ``<name>/vehicle.yaml``
+folders, like JSBSim's aircraft path), then in the bundled ones.
+
+:func:`check_vehicle` loads and checks the *whole* vehicle (manifest, MJCF names, force data,
+gear data, the gains file of each registered pilot it lists) without MuJoCo, for
+``mjroll validate``.
+
+Layer 3 (beside config): reads YAML and XML, never imports mujoco.
 """
 
 from __future__ import annotations
 
 import difflib
 import math
+import os
 import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-import yaml
-
-from mjroll import units
+from mjroll import units, yamlio
+from mjroll.errors import NO_VALUE, InputDataError
+from mjroll.mjcf_contract import MjcfNameError, check_mjcf_names
 
 MANIFEST = "vehicle.yaml"
 DEFAULT_VEHICLE = "apache"
 """The vehicle a scenario flies when it names none (``vehicle.model``'s default)."""
 NAME_RE = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
+VEHICLES_DIR_ENV = "MJROLL_VEHICLES_DIR"
+"""Environment variable: extra folders of vehicles, searched before the bundled ones."""
 
 
-class VehicleError(ValueError):
-    """A bundled vehicle that cannot be used; the message is one line."""
+class VehicleError(InputDataError):
+    """A vehicle that cannot be used; the message is one line (file, key, value, allowed)."""
 
 
 @dataclass(frozen=True)
@@ -77,13 +91,15 @@ class VehicleSpec:
 
 
 def assets_dirs() -> list[Path]:
-    """Folders that hold the bundled vehicles: the installed wheel's, then the source tree's."""
+    """Folders that hold vehicles: those of ``MJROLL_VEHICLES_DIR``, then the installed
+    wheel's, then the source tree's."""
     here = Path(__file__).resolve().parent
-    return [d for d in (here / "_assets", here.parent / "assets") if d.is_dir()]
+    extra = [Path(p) for p in os.environ.get(VEHICLES_DIR_ENV, "").split(os.pathsep) if p]
+    return [d for d in extra + [here / "_assets", here.parent / "assets"] if d.is_dir()]
 
 
 def available_vehicles() -> list[str]:
-    """Names of the bundled vehicles (folders with a ``vehicle.yaml``), sorted."""
+    """Names of the vehicles (folders with a ``vehicle.yaml``), sorted."""
     names = set()
     for base in assets_dirs():
         for manifest in base.glob(f"*/{MANIFEST}"):
@@ -91,67 +107,79 @@ def available_vehicles() -> list[str]:
     return sorted(names)
 
 
-def _fail(where, key, what):
-    raise VehicleError(f"{where}: {key}: {what}" if key else f"{where}: {what}")
+def _fail(where, key, what, value=NO_VALUE):
+    raise VehicleError(file=where, key=key, value=value, allowed=what)
 
 
 def _mapping(where, raw, key):
     value = raw.get(key)
     if not isinstance(value, dict):
-        _fail(where, key, "missing or not a mapping")
+        _fail(where, key, "must be a mapping", value)
     return value
 
 
 def _number(where, key, value, low=-math.inf, high=math.inf):
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        _fail(where, key, f"value {value!r}; allowed: a finite number")
+        _fail(where, key, "allowed: a finite number", value)
     if not low <= value <= high:
-        _fail(where, key, f"value {value!r}; allowed: {low:g} to {high:g}")
+        _fail(where, key, f"allowed: {low:g} to {high:g}", value)
     return float(value)
 
 
 def _file(where, folder, key, value):
     if not isinstance(value, str) or not value.strip():
-        _fail(where, key, f"value {value!r}; allowed: a file name relative to {folder}")
+        _fail(where, key, f"allowed: a file name relative to {folder}", value)
     path = (folder / value).resolve()
     if not path.is_file():
-        _fail(where, key, f"{value!r}: no such file (looked for {path})")
+        _fail(where, key, f"no such file (looked for {path})", value)
     return path
+
+
+def _known(where, prefix, mapping, allowed):
+    for key in mapping:
+        if key not in allowed:
+            close = difflib.get_close_matches(str(key), sorted(allowed), n=1)
+            hint = f"did you mean '{close[0]}'? " if close else ""
+            _fail(where, f"{prefix}{key}", f"unknown key; {hint}allowed: "
+                  + ", ".join(sorted(allowed)))
+
+
+_TOP_KEYS = ("name", "description", "mjcf", "scene", "force_data", "gear_data", "pilot_gains",
+             "limits", "initial_controls")
+_ENTRIES = {"limits": {"gross_weight_lb": ("min", "max"), "pitch_deg": ("max",),
+                       "roll_deg": ("max",)},
+            "initial_controls": {"collective_deg": ("value",), "pedal_deg": ("value",)}}
 
 
 @lru_cache(maxsize=16)
 def _load(manifest: Path, mtime: float) -> VehicleSpec:
     where = str(manifest)
-    try:
-        raw = yaml.safe_load(manifest.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError, UnicodeDecodeError) as exc:
-        _fail(where, None, f"cannot read ({type(exc).__name__}: {str(exc).splitlines()[0]})")
+    raw = yamlio.read_yaml(manifest, where, VehicleError)
     if not isinstance(raw, dict):
-        _fail(where, None, "expected a mapping")
-    known = {"name", "description", "mjcf", "scene", "force_data", "gear_data", "pilot_gains",
-             "limits", "initial_controls"}
-    for key in raw:
-        if key not in known:
-            close = difflib.get_close_matches(str(key), sorted(known), n=1)
-            hint = f"; did you mean '{close[0]}'?" if close else ""
-            _fail(where, key, f"unknown key{hint} (allowed: {', '.join(sorted(known))})")
+        _fail(where, None, "expected a mapping with the keys " + ", ".join(_TOP_KEYS))
+    _known(where, "", raw, _TOP_KEYS)
     folder = manifest.parent
-    for key in known:
+    for key in _TOP_KEYS:
         if key not in raw:
             _fail(where, key, "required key missing")
+    for key in ("name", "description"):
+        if not isinstance(raw[key], str) or not raw[key].strip():
+            _fail(where, key, "allowed: a non-empty string", raw[key])
     gains = _mapping(where, raw, "pilot_gains")
-    limits = _mapping(where, raw, "limits")
-    initial = _mapping(where, raw, "initial_controls")
+    sections = {name: _mapping(where, raw, name) for name in _ENTRIES}
     sources = {}
 
     def entry(section, key, fields_):
-        sec = limits if section == "limits" else initial
+        sec = sections[section]
         value = sec.get(key)
         if not isinstance(value, dict) or "source" not in value:
             _fail(where, f"{section}.{key}", "missing, or without a 'source'")
+        _known(where, f"{section}.{key}.", value, fields_ + ("source",))
         sources[f"{section}.{key}"] = value["source"]
         return [value.get(f) for f in fields_]
 
+    for section, entries in _ENTRIES.items():
+        _known(where, f"{section}.", sections[section], entries)
     w_min, w_max = entry("limits", "gross_weight_lb", ("min", "max"))
     w_min = _number(where, "limits.gross_weight_lb.min", w_min, 1.0)
     w_max = _number(where, "limits.gross_weight_lb.max", w_max, w_min)
@@ -159,11 +187,16 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     (roll,) = entry("limits", "roll_deg", ("max",))
     (coll,) = entry("initial_controls", "collective_deg", ("value",))
     (pedal,) = entry("initial_controls", "pedal_deg", ("value",))
+    scene = _file(where, folder, "scene", raw["scene"])
+    try:
+        check_mjcf_names(scene, source=f"{where}: scene {scene.name}")
+    except MjcfNameError as exc:
+        raise VehicleError(str(exc)) from None
     return VehicleSpec(
         name=str(raw["name"]), description=str(raw["description"]), folder=folder,
         manifest=manifest,
         mjcf=_file(where, folder, "mjcf", raw["mjcf"]),
-        scene=_file(where, folder, "scene", raw["scene"]),
+        scene=scene,
         force_data=_file(where, folder, "force_data", raw["force_data"]),
         gear_data=_file(where, folder, "gear_data", raw["gear_data"]),
         pilot_gains={str(k): _file(where, folder, f"pilot_gains.{k}", v) for k, v in gains.items()},
@@ -190,3 +223,24 @@ def vehicle_spec(name: str) -> VehicleSpec:
     hint = f"did you mean '{close[0]}'? " if close else ""
     raise VehicleError(f"no bundled vehicle {text!r}; {hint}available: "
                        + (", ".join(available) or "none"))
+
+
+def check_vehicle(name: str) -> VehicleSpec:
+    """Load and check the whole vehicle ``name``: its manifest and MJCF names
+    (:func:`vehicle_spec`), its force data (:func:`mjroll.forces.load_aircraft_data`), its gear
+    data (:func:`mjroll.gear.load_gear_data`) and the gains file of every pilot it lists
+    (the paper pilot's with :func:`controllers.gains.load_gains`). Raises the loader's
+    :class:`mjroll.errors.InputDataError` subclass (one line) on the first problem; MuJoCo is
+    not imported."""
+    from mjroll.forces import load_aircraft_data
+    from mjroll.gear import load_gear_data
+
+    spec = vehicle_spec(name)
+    load_aircraft_data(spec.force_data)
+    load_gear_data(spec.gear_data)
+    for pilot, path in spec.pilot_gains.items():
+        if pilot == "paper":
+            from controllers.gains import load_gains
+
+            load_gains(path)
+    return spec

@@ -141,8 +141,12 @@ BAD_FILES = [
      "procedure.liftoff_speed_kt", "must be a number between 10 and 100 kt, not a string"),
     ("wrong type quoted number", lambda t: t.replace("liftoff_speed_kt: 45", "liftoff_speed_kt: '45'"),
      "procedure.liftoff_speed_kt", "not a string"),
-    ("wrong type bool", lambda t: t.replace("cdp_height_ft: 74", "cdp_height_ft: yes"),
+    ("wrong type bool", lambda t: t.replace("cdp_height_ft: 74", "cdp_height_ft: true"),
      "procedure.cdp_height_ft", "not a boolean"),
+    # YAML 1.1's yes/no/on/off are text for the strict reader (YAML 1.2), so a number key
+    # refuses them as a string rather than reading a boolean
+    ("yes is text", lambda t: t.replace("cdp_height_ft: 74", "cdp_height_ft: yes"),
+     "procedure.cdp_height_ft", "not a string"),
     ("wrong type list", lambda t: t.replace("cdp_height_ft: 74", "cdp_height_ft: [74]"),
      "procedure.cdp_height_ft", "not a list"),
     ("NaN", lambda t: t.replace("cdp_height_ft: 74", "cdp_height_ft: .nan"),
