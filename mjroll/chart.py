@@ -186,7 +186,10 @@ CTO_HI = 300.0 * FT
 """[m] highest CDP of the lowest-CTO search (:data:`mjroll.optimize.DEFAULT_HI`)."""
 
 
-class ChartError(ValueError):
+from mjroll.errors import InputDataError  # noqa: E402 (the one input-error base)
+
+
+class ChartError(InputDataError):
     """Bad chart input: one line naming the option or spec key, the value and what is allowed."""
 
 

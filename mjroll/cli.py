@@ -47,7 +47,10 @@ TAKEOFF_KEYS = (
 )
 
 
-class InputError(ValueError):
+from mjroll.errors import InputDataError  # noqa: E402 (the one input-error base)
+
+
+class InputError(InputDataError):
     """A bad command-line value: the message names the option, the value and what is allowed."""
 
 
@@ -141,12 +144,14 @@ def cmd_run(args) -> int:
 
 
 def cmd_validate(args) -> int:
-    from mjroll import config
-
-    from mjroll import sim
+    from mjroll import config, vehicles
 
     path, _ = _resolve_scenario(args.scenario)
     scenario = config.load_scenario(path, overrides=args.set or ())
+    # the whole vehicle: manifest, MJCF names, force, gear and gains data
+    vehicles.check_scenario(scenario)
+    from mjroll import sim
+
     sim.check_runnable(scenario)  # what run would refuse before simulating: pilot, gains
     if args.json:
         _print_json({"valid": True, "file": str(path), "name": scenario.name,
@@ -494,8 +499,6 @@ def main(argv=None) -> int:
     _cap_blas_threads()  # before build_parser: the subcommand modules import numpy
     parser = build_parser()
     args = parser.parse_args(argv)
-    from mjroll.config import ScenarioError
-    from mjroll.forces import AircraftDataError
     from mjroll.outputs import OutputError
     from mjroll.sim import NotAvailableError
 
@@ -510,7 +513,7 @@ def main(argv=None) -> int:
     except BrokenPipeError:  # stdout closed early (| head): the files are complete
         _silence_stdout()
         return EXIT_BROKEN_PIPE
-    except (ScenarioError, NotAvailableError, InputError, AircraftDataError, OutputError) as err:
+    except (InputDataError, NotAvailableError, OutputError) as err:  # every input error: one line
         if args.debug:
             raise
         print(f"mjroll: error: {err}", file=sys.stderr)

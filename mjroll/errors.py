@@ -97,12 +97,19 @@ class InputDataError(ValueError):
 
     def __init__(self, message: str | None = None, *, file=None, key=None, value=NO_VALUE,
                  allowed: str = "", origin=None):
-        self.file = None if file is None else str(file)
-        self.key = key
-        self.has_value = value is not NO_VALUE
-        self.value = value if self.has_value else None
-        self.allowed = allowed
-        self.origin = origin
+        # a subclass may have set some parts itself before calling this: keep those
+        given = {"file": None if file is None else str(file), "key": key,
+                 "allowed": allowed or None, "origin": origin}
+        for name, part in given.items():
+            if part is not None or not hasattr(self, name):
+                setattr(self, name, part)
+        if self.allowed is None:
+            self.allowed = ""
+        if value is not NO_VALUE or not hasattr(self, "value"):
+            self.has_value = value is not NO_VALUE
+            self.value = value if self.has_value else None
+        elif not hasattr(self, "has_value"):
+            self.has_value = True
         if message is None:
             message = format_message(self.file, key, value, allowed, origin)
         self.message = one_line(message)

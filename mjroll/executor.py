@@ -100,7 +100,10 @@ def _one_line(text) -> str:
     return " ".join(str(text).split())
 
 
-class ExecutorError(ValueError):
+from mjroll.errors import InputDataError  # noqa: E402 (the one input-error base)
+
+
+class ExecutorError(InputDataError):
     """A bad option or an unusable cluster; nothing was run.
 
     ``str(err)`` is ``OPTION: WHAT``.
@@ -111,7 +114,7 @@ class ExecutorError(ValueError):
         super().__init__(f"{option}: {self.what}")
 
 
-class ResultsFileError(ValueError):
+class ResultsFileError(InputDataError):
     """A results file that cannot be used; it was not changed.
 
     ``str(err)`` is ``PATH: [WHERE: ]WHAT``, e.g. ``runs/x.jsonl: line 3: not a JSON record``.

@@ -73,11 +73,16 @@ def _parse(path: Path, seen: set, source) -> list:
     return trees
 
 
-def mjcf_names(scene) -> dict[str, set[str]]:
-    """Every named element of a scene (and the files it includes), per kind."""
+def mjcf_names(scene, files=None) -> dict[str, set[str]]:
+    """Every named element of a scene (and the files it includes), per kind; the files read
+    are appended to ``files`` when it is a list."""
     scene = Path(scene).resolve()
     names: dict[str, set[str]] = {kind: set() for kind in REQUIRED_NAMES}
-    for root in _parse(scene, set(), scene):
+    seen: set = set()
+    trees = _parse(scene, seen, scene)
+    if files is not None:
+        files.extend(sorted(seen))
+    for root in trees:
         for kind, tags in _TAGS.items():
             for tag in tags:
                 names[kind].update(e.get("name") for e in root.iter(tag) if e.get("name"))
@@ -91,14 +96,17 @@ def check_mjcf_names(scene, source=None, required=None) -> None:
     """Refuse a scene that lacks a required name: :class:`MjcfNameError` naming the file, the
     element kind and the name, with the nearest name the file does define."""
     required = REQUIRED_NAMES if required is None else required
-    names = mjcf_names(scene)
+    read: list = []
+    names = mjcf_names(scene, read)
     where = source if source is not None else scene
+    read_text = ", ".join(Path(f).name for f in read)
     for kind, wanted in required.items():
         for name in wanted:
             if name not in names[kind]:
                 close = difflib.get_close_matches(name, sorted(names[kind]), n=1)
-                hint = f"; did you mean to rename '{close[0]}'?" if close else ""
+                hint = f"; is '{close[0]}' it, renamed?" if close else ""
                 raise MjcfNameError(
                     file=where, key=f"<{kind} name='{name}'>",
-                    allowed=f"missing: the vehicle code looks up this {kind} by name{hint} "
-                            f"(required names: mjroll.mjcf_contract.REQUIRED_NAMES)")
+                    allowed=f"missing from the MJCF ({read_text}): the vehicle code looks up "
+                            f"this {kind} by name{hint} (required names: "
+                            "mjroll.mjcf_contract.REQUIRED_NAMES)")

@@ -128,7 +128,10 @@ _HISTORY_KEYS = ("time", "x", "tas", "climb_rate", "wheel_height_left", "wheel_h
                  "wheel_height_tail", "phase")
 
 
-class OptimizeError(ValueError):
+from mjroll.errors import InputDataError  # noqa: E402 (the one input-error base)
+
+
+class OptimizeError(InputDataError):
     """Bad input to the optimisation (one line naming the argument, value and what is allowed)."""
 
 

@@ -51,7 +51,10 @@ REQUIRED_METHODS = ("reset", "step")
 REQUIRED_KWARGS = ("dt", "gain_scale", "gains_file")
 
 
-class PilotError(ValueError):
+from mjroll.errors import InputDataError  # noqa: E402 (the one input-error base)
+
+
+class PilotError(InputDataError):
     """A pilot that cannot be used; ``str()`` is one line naming the file, key and value."""
 
 

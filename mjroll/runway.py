@@ -71,7 +71,10 @@ __all__ = ["RunwayError", "category_a_scenario", "failure_times", "fly_failure",
            "scenario_toss"]
 
 
-class RunwayError(ValueError):
+from mjroll.errors import InputDataError  # noqa: E402 (the one input-error base)
+
+
+class RunwayError(InputDataError):
     """Bad input to the runway analysis (one line naming the argument and what is allowed)."""
 
 

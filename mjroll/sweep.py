@@ -115,7 +115,10 @@ _KEY_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)?$")
 # --------------------------------------------------------------------------------------------
 
 
-class SweepError(ValueError):
+from mjroll.errors import InputDataError  # noqa: E402 (the one input-error base)
+
+
+class SweepError(InputDataError):
     """A sweep spec, one of its points, or its results file is unusable.
 
     ``str(err)`` is one line, ``FILE: [SECTION: ]KEY = VALUE: WHAT IS ALLOWED`` (or a shorter

@@ -244,3 +244,17 @@ def check_vehicle(name: str) -> VehicleSpec:
 
             load_gains(path)
     return spec
+
+
+def check_scenario(scenario) -> VehicleSpec:
+    """:func:`check_vehicle` for a loaded scenario's vehicle, plus the scenario's own
+    ``pilot.gains_file`` when it flies the paper pilot (what ``mjroll validate`` checks
+    beyond the scenario file itself)."""
+    spec = check_vehicle(scenario.vehicle.model)
+    pilot = scenario.pilot
+    if pilot.gains_file is not None and pilot.controller in ("paper",
+                                                             "controllers.paper_pilot:PaperPilot"):
+        from controllers.gains import load_gains
+
+        load_gains(pilot.gains_file)
+    return spec
