@@ -52,7 +52,7 @@ from mjroll.units import DEG, FPM, FT, G0
 
 from .blocks import PID, BiodynamicFilter, LowPass, clamp
 
-from controllers.gains import GAIN_KEYS, PilotGainsError, load_gains  # noqa: E402,F401 (moved)
+from .gains import GAIN_KEYS, PilotGainsError, load_gains  # noqa: E402,F401 (moved here)
 
 
 class PaperPilot:

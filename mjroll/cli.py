@@ -144,12 +144,12 @@ def cmd_run(args) -> int:
 
 
 def cmd_validate(args) -> int:
-    from mjroll import config, vehicles
+    from mjroll import config, vehicle_check
 
     path, _ = _resolve_scenario(args.scenario)
     scenario = config.load_scenario(path, overrides=args.set or ())
     # the whole vehicle: manifest, MJCF names, force, gear and gains data
-    vehicles.check_scenario(scenario)
+    vehicle_check.check_scenario(scenario)
     from mjroll import sim
 
     sim.check_runnable(scenario)  # what run would refuse before simulating: pilot, gains

@@ -514,7 +514,7 @@ def _entry_value(path, section, key, entry, provenance):
                                 f"'source', got {show(entry)}")
     grade = entry.get("grade")
     if grade not in _GRADES:
-        raise AircraftDataError(f"{where}: grade {show(grade)} is not one of A, B, C, E")
+        raise AircraftDataError(f"{where}: grade {grade!r} is not one of A, B, C, E")
     if "source" not in entry:
         raise AircraftDataError(f"{where}: no 'source'")
     if grade == "E" and not ("why" in entry or "calibrated_to" in entry):
@@ -556,7 +556,7 @@ def _missing_message(path, section, f):
 def _convert(path, section, key, f, value, factor):
     """The SI value of one entry after checking it against the field's kind."""
     kind = f.metadata["kind"]
-    where = f"{path}: {section}.{key}: value {show(value)}; allowed:"
+    where = f"{path}: {section}.{key}: value {value!r}; allowed:"
     if kind == "choice":
         if value not in f.metadata["choices"]:
             raise AircraftDataError(f"{where} {', '.join(f.metadata['choices'])}")

@@ -313,7 +313,7 @@ def _entry(path, where, entry, provenance):
                             "'grade' and 'source'")
     grade = entry.get("grade")
     if grade not in GRADES:
-        raise GearDataError(f"{path}: {where}.grade = {show(grade)}: allowed: A, B, C, E")
+        raise GearDataError(f"{path}: {where}.grade = {grade!r}: allowed: A, B, C, E")
     if not entry.get("source"):
         raise GearDataError(f"{path}: {where}: no 'source'")
     if grade == "E" and not (entry.get("why") or entry.get("calibrated_to")):
@@ -367,7 +367,7 @@ def _load_gear_data(name: str, stamp: int) -> GearData:
             value = _entry(path, where, sec[key], provenance)
             if (isinstance(value, bool) or not isinstance(value, (int, float))
                     or not math.isfinite(value) or not lo <= value <= hi):
-                raise GearDataError(f"{path}: {where} = {show(value)}: allowed a number from "
+                raise GearDataError(f"{path}: {where} = {value!r}: allowed a number from "
                                     f"{lo:g} to {hi:g}")
             kwargs[name] = float(value) * factor
         built[section] = cls(**kwargs)

@@ -31,9 +31,8 @@ Vehicles are looked up first in the folders of the environment variable
 ``MJROLL_VEHICLES_DIR`` (``os.pathsep``-separated; each holds ``<name>/vehicle.yaml``
 folders, like JSBSim's aircraft path), then in the bundled ones.
 
-:func:`check_vehicle` loads and checks the *whole* vehicle (manifest, MJCF names, force data,
-gear data, the gains file of each registered pilot it lists) without MuJoCo, for
-``mjroll validate``.
+:func:`mjroll.vehicle_check.check_vehicle` loads and checks the *whole* vehicle (manifest,
+MJCF names, force data, gear data, pilot gains) without MuJoCo, for ``mjroll validate``.
 
 Layer 3 (beside config): reads YAML and XML, never imports mujoco.
 """
@@ -223,38 +222,3 @@ def vehicle_spec(name: str) -> VehicleSpec:
     hint = f"did you mean '{close[0]}'? " if close else ""
     raise VehicleError(f"no bundled vehicle {text!r}; {hint}available: "
                        + (", ".join(available) or "none"))
-
-
-def check_vehicle(name: str) -> VehicleSpec:
-    """Load and check the whole vehicle ``name``: its manifest and MJCF names
-    (:func:`vehicle_spec`), its force data (:func:`mjroll.forces.load_aircraft_data`), its gear
-    data (:func:`mjroll.gear.load_gear_data`) and the gains file of every pilot it lists
-    (the paper pilot's with :func:`controllers.gains.load_gains`). Raises the loader's
-    :class:`mjroll.errors.InputDataError` subclass (one line) on the first problem; MuJoCo is
-    not imported."""
-    from mjroll.forces import load_aircraft_data
-    from mjroll.gear import load_gear_data
-
-    spec = vehicle_spec(name)
-    load_aircraft_data(spec.force_data)
-    load_gear_data(spec.gear_data)
-    for pilot, path in spec.pilot_gains.items():
-        if pilot == "paper":
-            from controllers.gains import load_gains
-
-            load_gains(path)
-    return spec
-
-
-def check_scenario(scenario) -> VehicleSpec:
-    """:func:`check_vehicle` for a loaded scenario's vehicle, plus the scenario's own
-    ``pilot.gains_file`` when it flies the paper pilot (what ``mjroll validate`` checks
-    beyond the scenario file itself)."""
-    spec = check_vehicle(scenario.vehicle.model)
-    pilot = scenario.pilot
-    if pilot.gains_file is not None and pilot.controller in ("paper",
-                                                             "controllers.paper_pilot:PaperPilot"):
-        from controllers.gains import load_gains
-
-        load_gains(pilot.gains_file)
-    return spec

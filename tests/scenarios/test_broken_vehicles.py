@@ -108,7 +108,7 @@ CASES = [
     ("gear negative piston area", "broken/gear.yaml", _sub(PISTON, "  piston_area_m2: {value: -4.583e-3,"),
      "strut_main.piston_area_m2 = -0.004583"),
     ("gear infinite", "broken/gear.yaml", _sub(PISTON, "  piston_area_m2: {value: .inf,"),
-     "piston_area_m2 = .inf"),
+     "piston_area_m2 = inf"),
     ("gear unknown section", "broken/gear.yaml", lambda t: t + "\nwheels: {}\n", "wheels: unknown section"),
     # the paper pilot's gains
     ("gains key typo", "broken/paper_pilot.yaml", _sub("  t_lead_s: 0.5", "  t_led_s: 0.5"),

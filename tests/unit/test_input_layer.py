@@ -115,7 +115,7 @@ def test_read_yaml_errors_name_the_file_and_are_input_errors(tmp_path):
 
 # ------------------------------------------------------------------ the error base
 def _error_classes():
-    from controllers.gains import PilotGainsError
+    from mjroll.controllers.gains import PilotGainsError
     from mjroll import chart, cli, executor, optimize, pilots, runway, sweep, vehicles
     from mjroll.config import ScenarioError, YamlTooLargeError
     from mjroll.forces import AircraftDataError

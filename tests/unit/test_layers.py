@@ -11,9 +11,12 @@ import mjroll
 
 LAYERS = {
     "units": 1, "frames": 1, "_jit": 1, "params": 1,
+    "errors": 1, "yamlio": 1, "suffixes": 1,  # the input layer: error base, reader, suffixes
     "atmosphere": 2,
     "config": 3, "types": 3, "pilots": 3, "vehicles": 3,
-    "rotor": 4, "aero": 4, "gear": 4, "engine": 4, "forces": 4,
+    "scenario_schema": 3, "scenario_load": 3, "scenario_export": 3, "mjcf_contract": 3,
+    "controllers": 3,  # the pilots package (mjroll.controllers): config, types, input layer
+    "rotor": 4, "aero": 4, "gear": 4, "engine": 4, "forces": 4, "vehicle_check": 4,
     "vehicle": 5,
     "sim": 6, "flight": 6, "trim": 6, "phases": 6, "metrics": 6, "loop": 6,
 
@@ -63,14 +66,15 @@ def test_imports_go_down_the_layers():
 def test_controllers_import_only_config_and_types():
     """The pilots (shipped as mjroll.controllers) import only config, types and units of
     mjroll, as a plug-in should, plus their own package (and the JIT helpers, _jit, for a
-    compiled kernel)."""
+    compiled kernel, and the input layer, errors/yamlio/suffixes, for their gains files)."""
     package = Path(mjroll.__file__).parent / "controllers"
     assert package.is_dir(), "mjroll.controllers is missing"
     for path in package.glob("*.py"):
         for name in _imports(path):
             if name.startswith("mjroll"):
                 assert name in ("mjroll", "mjroll.config", "mjroll.types", "mjroll.units",
-                                "mjroll._jit"), (path.name, name)
+                                "mjroll._jit", "mjroll.errors", "mjroll.yamlio",
+                                "mjroll.suffixes"), (path.name, name)
 
 
 def test_the_wheel_has_no_generic_top_level_controllers_package():
