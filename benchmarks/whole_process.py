@@ -127,9 +127,10 @@ def probe(out_json: str, run_argv: list, cached_trim: str | None, marginal: bool
     cli.build_parser = build_parser
     import mjroll.config as config
     import mjroll.outputs as outputs
+    import mjroll.scenario_load as scenario_load  # where mjroll.config's reading lives
 
     yaml_acc = {"n": 0, "wall": 0.0, "texts": []}
-    orig_parse = config._parse_yaml
+    orig_parse = scenario_load._parse_yaml
 
     def parse_yaml(text, source):
         w0 = time.perf_counter()
@@ -140,7 +141,7 @@ def probe(out_json: str, run_argv: list, cached_trim: str | None, marginal: bool
             yaml_acc["wall"] += time.perf_counter() - w0
             yaml_acc["texts"].append(text)
 
-    config._parse_yaml = parse_yaml
+    scenario_load._parse_yaml = parse_yaml
     import yaml
 
     orig_safe_load = yaml.safe_load

@@ -199,7 +199,8 @@ def reference_markdown() -> str:
         "|---|---|",
         "| file missing / unreadable | `FILE: cannot read file: No such file or directory` |",
         "| empty file | `FILE: file is empty; expected a mapping with the keys ...` |",
-        "| not YAML, duplicate key | `FILE: not valid YAML: line L, column C: PROBLEM` |",
+        "| not YAML, duplicate key, alias, YAML 1.1 trap | `FILE: not valid YAML: line L, "
+        "column C: PROBLEM` |",
         "| top level not a mapping | `FILE: the top level must be a mapping with the keys "
         "..., not a list` |",
         "| section not a mapping | `FILE: SECTION = VALUE: must be a mapping of keys (...), "
@@ -224,9 +225,13 @@ def reference_markdown() -> str:
         "| malformed `--set` | `FILE: --set = 'TEXT': expected section.key=VALUE, e.g. "
         "procedure.cdp_height_ft=80` |",
         "",
-        "The file is read with PyYAML's safe loader, refusing duplicate keys and reading "
-        "`1e-3` as a number (YAML 1.2 style; plain YAML 1.1 would make it a string). "
-        "Note that unquoted `yes`, `no`, `on`, `off` are booleans in YAML 1.1.",
+        "The file is read with mjroll's one strict YAML reader (`mjroll/yamlio.py`, the same "
+        "for vehicle data, gains and specs): duplicate keys at any depth and aliases "
+        "(`*name`, hence `<<` merges) are refused; scalars follow YAML 1.2, so `1e-3` is a "
+        "number and unquoted `yes`, `no`, `on`, `off` are text (a number key refuses them "
+        "as a string); the YAML 1.1 traps `010` (octal?), `0x1F`, `1:30` (base 60) and "
+        "`1_000` are refused with a hint; files over 1 MB are refused. `ScenarioError` "
+        "derives from `mjroll.errors.InputDataError`, the base of every input error.",
         "",
         "`null` is accepted only where a row says what null means. Choice values "
         "(`kind`, `integrator`) are matched case-insensitively and stored in the spelling shown.",
