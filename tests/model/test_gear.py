@@ -519,7 +519,7 @@ def _bad_file(tmp_path, edit):
 @pytest.mark.parametrize("edit, message", [
     (lambda r: r["strut_main"].pop("polytropic_exponent"),
      r"gear\.yaml: strut_main\.polytropic_exponent: missing"),
-    (lambda r: r["strut_tail"].update(piston_area_mm2=r["strut_tail"]["piston_area_m2"]),
+    (lambda r: r["strut_tail"].update(piston_area_mm2=dict(r["strut_tail"]["piston_area_m2"])),
      r"gear\.yaml: strut_tail\.piston_area_mm2: unknown key; did you mean 'piston_area_m2'\?"),
     (lambda r: r["brakes"]["max_torque_n_m"].update(value=-5),
      r"gear\.yaml: brakes\.max_torque_n_m = -5: allowed a number from 0 to"),
