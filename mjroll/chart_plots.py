@@ -27,6 +27,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from mjroll import outputs
+from mjroll.plots import figure_format, FIGURE_FORMATS
+
 __all__ = ["plot_required_runway", "plot_speeds", "plot_max_weight", "STATUS_STYLE"]
 
 STATUS_STYLE = {
@@ -54,9 +57,6 @@ def _figure(figsize):
 
 
 def _save(fig, out_path, dpi):
-    from mjroll import outputs
-    from mjroll.plots import FIGURE_FORMATS, figure_format
-
     path = Path(out_path)
     fmt = figure_format(path)
     assert fmt in FIGURE_FORMATS.values()

@@ -79,6 +79,7 @@ __all__ = [
     "ResultsFile",
     "ResultsFileError",
     "WorkerError",
+    "map_jobs",
     "default_workers",
     "read_jsonl",
     "run_jobs",
@@ -678,17 +679,43 @@ def run_jobs(func: Callable[[Any], Any], jobs: Sequence[Any], *, workers: int | 
     return values
 
 
-def command_error(err, *, debug=False, hint="") -> int:
-    """The end of a command that failed with ``err``: re-raised with ``--debug``; else one
-    line on stderr (``mjroll: error: ...``) and the exit status, 1 for a worker's failure
-    (a computation that broke: ``hint`` says what was kept) and 2 for anything else (bad
-    input, an output path, a results file)."""
-    if debug:
-        raise err
-    from mjroll.config import _one_line
+def map_jobs(func, jobs, workers=None, progress=None, **options):
+    """Run ``func(job)`` for every job on :func:`run_jobs`: the map the optimisers, the
+    runway analysis, the chart and the figures share.
 
-    if isinstance(err, WorkerError):
-        print(f"mjroll: error: {_one_line(err)}{hint}", file=sys.stderr)
-        return 1
-    print(f"mjroll: error: {_one_line(err)}", file=sys.stderr)
-    return 2
+    In this process with one worker, else on a local process pool (orphan-free workers;
+    Ctrl-C stops them at once).
+
+    Parameters
+    ----------
+    func : callable
+        A module-level (picklable) function.
+    jobs : list
+        Its arguments, one per call.
+    workers : int, optional
+        Processes (default: the cores this process may use, never more than the jobs);
+        1 runs here.
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each job run (not for jobs resumed from
+        a results file).
+    **options
+        Passed to :func:`run_jobs`: ``results`` (a
+        :class:`ResultsFile`), ``scheduler``, ``label``, ``unit``, and
+        ``bar`` (its ``progress``: True, None = on a terminal, False; default False).
+
+    Returns
+    -------
+    list
+        The results, in the order of ``jobs``.
+    """
+    jobs = list(jobs)
+    done = [0]
+
+    def on_result(_index, _value):
+        done[0] += 1
+        if progress:
+            progress(done[0], len(jobs))
+
+    bar = options.pop("bar", False)
+    return run_jobs(func, jobs, workers=workers, on_result=on_result, progress=bar,
+                             **options)

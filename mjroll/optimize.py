@@ -80,9 +80,7 @@ Units: SI inside (m, m/s); the CLI prints and writes ft and kt (``*_ft``, ``*_kt
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
-import json
 import math
 import os
 import sys
@@ -91,12 +89,20 @@ from pathlib import Path
 
 import numpy as np
 
-from mjroll import units
+from mjroll import config, sim, speeds, units
+from mjroll.executor import map_jobs
+from mjroll.forking import CdpForks
+from mjroll.optimize_report import (  # noqa: F401 - the outputs, re-exported
+    _summary_run, DEFAULT_SCENARIOS, OBJECTIVES, OptimizeError, parse_speed_range,
+    POINTS_FILE, points_file, points_for_output, run_fingerprint, RUNWAY_FIGURE,
+    runway_point_output, runway_points_for_output, SUMMARY_FILE,
+)
+from mjroll.speeds import TOSS_MATCH
 
 __all__ = [
     "CTO_HEIGHT", "OptimizeError", "cto_run", "optimal_cdp", "optimize_liftoff_speed",
     "map_jobs", "cto_job", "scenario_toss", "parse_speed_range", "points_for_output",
-    "points_file", "run_fingerprint", "POINTS_FILE", "SUMMARY_FILE", "register", "command",
+    "points_file", "run_fingerprint", "POINTS_FILE", "SUMMARY_FILE",
     "OBJECTIVES", "runway_point_output", "runway_points_for_output", "RUNWAY_FIGURE",
 ]
 
@@ -120,27 +126,14 @@ MINIMA_NEAR = 3.0 * FT
 """[m] local minima within this of the lowest make the lowest point unidentifiable."""
 MONOTONE_NOISE = 1.0 * FT
 """[m] how much lower a higher CDP's path may go before the bracket counts as not monotone."""
-TOSS_MATCH = 0.01 * KT
-"""[m/s] a liftoff speed this close to TOSS counts as TOSS (no TOSS is added then)."""
 
 STATUSES = ("ok", "inconclusive", "failed")
 _HISTORY_KEYS = ("time", "x", "tas", "climb_rate", "wheel_height_left", "wheel_height_right",
                  "wheel_height_tail", "phase")
 
 
-class OptimizeError(ValueError):
-    """Bad input to the optimisation (one line naming the argument, value and what is allowed)."""
-
-
-# --------------------------------------------------------------------------------------------
-# one continued takeoff
-# --------------------------------------------------------------------------------------------
-
-
 def _scenario_path(base):
     """Path of a scenario given as a path or a built-in name."""
-    from mjroll import config
-
     p = Path(base)
     if p.suffix in (".yaml", ".yml") or p.exists() or "/" in str(base):
         return p
@@ -149,8 +142,6 @@ def _scenario_path(base):
 
 def _scenario(base, liftoff_speed, cdp_height):
     """The base scenario with V_LO and H_CDP set (SI in, validated Scenario out)."""
-    from mjroll import config
-
     if isinstance(base, config.Scenario):
         proc = dataclasses.replace(base.procedure, liftoff_speed=float(liftoff_speed),
                                    cdp_height=float(cdp_height))
@@ -182,15 +173,7 @@ def scenario_toss(base, liftoff_speed=45.0 * KT) -> float:
         ``procedure.toss`` when the scenario sets it, else the one the simulation derives
         from the trim (as :class:`mjroll.sim.Takeoff` does).
     """
-    scenario = _scenario(base, liftoff_speed, 100.0 * FT)
-    if scenario.procedure.toss is not None:
-        return float(scenario.procedure.toss)
-    from mjroll import sim
-    from mjroll.flight import Flight
-
-    vehicle = sim.build_vehicle(scenario)
-    flight = Flight(vehicle, scenario.environment)
-    return float(sim.Takeoff(scenario, vehicle, flight).plan.toss)
+    return speeds.scenario_toss(_scenario(base, liftoff_speed, 100.0 * FT))
 
 
 def _local_minima(h):
@@ -245,8 +228,6 @@ def cto_run(base_scenario, liftoff_speed, cdp_height, *, keep_history=False, for
         the CDP on, ascending), ``wall_time`` [s]; with ``keep_history`` also ``history``
         (``time``, ``x``, ``tas``, ``climb_rate``, wheel heights and ``phase`` arrays).
     """
-    from mjroll import sim
-
     if forks is not None:   # a fork of the shared ground roll (same V_LO)
         result = forks.fly(float(cdp_height))
     else:
@@ -336,11 +317,6 @@ def _monotone(runs):
                            f"{MONOTONE_NOISE / FT:g} ft below a lower CDP's")
         best = max(best, m)
     return True, ""
-
-
-def _summary_run(run):
-    """The fields of a run kept in an optimal_cdp result (no history)."""
-    return {k: v for k, v in run.items() if k != "history"}
 
 
 def _bracket_search(evaluate, lo, hi, tol):
@@ -482,7 +458,6 @@ def optimal_cdp(base_scenario, liftoff_speed, *, lo=DEFAULT_LO, hi=DEFAULT_HI, t
     toss = scenario_toss(base_scenario, v) if toss is None else float(toss)
     runs = []
     cache = {}
-    from mjroll.forking import CdpForks
 
     forks = CdpForks(_scenario(base_scenario, v, 0.5 * (lo + hi)))
 
@@ -550,49 +525,6 @@ def cto_job(args):
 def _optimal_cdp_job(args):
     base, v, kwargs = args
     return optimal_cdp(base, v, **kwargs)
-
-
-def map_jobs(func, jobs, workers=None, progress=None, **options):
-    """Run ``func(job)`` for every job on :func:`mjroll.executor.run_jobs`.
-
-    In this process with one worker, else on a local process pool (orphan-free workers;
-    Ctrl-C stops them at once).
-
-    Parameters
-    ----------
-    func : callable
-        A module-level (picklable) function.
-    jobs : list
-        Its arguments, one per call.
-    workers : int, optional
-        Processes (default: the cores this process may use, never more than the jobs);
-        1 runs here.
-    progress : callable, optional
-        Called as ``progress(done, total)`` after each job run (not for jobs resumed from
-        a results file).
-    **options
-        Passed to :func:`mjroll.executor.run_jobs`: ``results`` (a
-        :class:`mjroll.executor.ResultsFile`), ``scheduler``, ``label``, ``unit``, and
-        ``bar`` (its ``progress``: True, None = on a terminal, False; default False).
-
-    Returns
-    -------
-    list
-        The results, in the order of ``jobs``.
-    """
-    from mjroll import executor
-
-    jobs = list(jobs)
-    done = [0]
-
-    def on_result(_index, _value):
-        done[0] += 1
-        if progress:
-            progress(done[0], len(jobs))
-
-    bar = options.pop("bar", False)
-    return executor.run_jobs(func, jobs, workers=workers, on_result=on_result, progress=bar,
-                             **options)
 
 
 def _pick_optimum(points, toss):
@@ -680,537 +612,3 @@ def optimize_liftoff_speed(base_scenario, speeds, *, workers=None, progress=True
     points = [{k: d.get(k) for k in keys} for d in details]
     return {"points": points, "optimum": _pick_optimum(points, toss), "details": details,
             "toss": toss, "toss_added": toss_added, "wall_time": time.perf_counter() - t0}
-
-
-# --------------------------------------------------------------------------------------------
-# edge units and CLI
-# --------------------------------------------------------------------------------------------
-
-
-def _ft(x):
-    return None if x is None else float(x) / FT
-
-
-def _kt(x):
-    return None if x is None else float(x) / KT
-
-
-def _point_output(p: dict) -> dict:
-    """One point of :func:`optimize_liftoff_speed` (SI) in its JSON form (ft, kt)."""
-    frac = p.get("cto_spread_fraction")
-    return {
-        "liftoff_speed_kt": _kt(p["liftoff_speed"]),
-        "optimal_cdp_height_ft": _ft(p["optimal_cdp_height"]),
-        "cto_distance_ft": _ft(p["cto_distance"]),
-        "status": p["status"],
-        "regime": p.get("regime"),
-        "min_wheel_height_ft": _ft(p.get("min_wheel_height")),
-        "neighbours_longer": p.get("neighbours_longer"),
-        "cto_spread_pct": None if frac is None else 100.0 * frac,
-        "notes": list(p.get("notes") or []),
-    }
-
-
-def points_for_output(result: dict) -> dict:
-    """The JSON form of an :func:`optimize_liftoff_speed` result (ft and kt).
-
-    Returns
-    -------
-    dict
-        ``objective``: ``"cto"``;
-        ``points``: ``[{liftoff_speed_kt, optimal_cdp_height_ft, cto_distance_ft, status,
-        regime, min_wheel_height_ft, neighbours_longer, cto_spread_pct, notes}]``;
-        ``optimum``: ``[{liftoff_speed_kt, optimal_cdp_height_ft, cto_distance_ft, status,
-        regime, overall}]``; ``toss_kt``; ``toss_added`` (TOSS was added to the speeds
-        asked for); ``wall_time_s``. Non-finite numbers are null.
-    """
-    from mjroll.outputs import json_safe
-
-    points = [_point_output(p) for p in result["points"]]
-    optimum = [{"liftoff_speed_kt": _kt(o["liftoff_speed"]),
-                "optimal_cdp_height_ft": _ft(o["optimal_cdp_height"]),
-                "cto_distance_ft": _ft(o["cto_distance"]), "status": o["status"],
-                "regime": o["regime"], "overall": o["overall"]} for o in result["optimum"]]
-    return json_safe({"objective": "cto", "points": points, "optimum": optimum,
-                      "toss_kt": _kt(result.get("toss")),
-                      "toss_added": bool(result.get("toss_added")),
-                      "wall_time_s": result.get("wall_time")})
-
-
-OBJECTIVES = ("cto", "runway")
-"""``mjroll optimize --objective``: the continued-takeoff distance (the paper's) or the
-required runway of a Category A takeoff (:mod:`mjroll.runway`)."""
-DEFAULT_SCENARIOS = {"cto": "paper_fig5", "runway": "category_a"}
-"""The scenario of each objective when none is given."""
-
-
-def runway_point_output(p: dict) -> dict:
-    """One point of :func:`mjroll.runway.optimize_runway` (SI) in its JSON form (ft, kt).
-
-    Returns
-    -------
-    dict
-        ``liftoff_speed_kt``, ``optimal_cdp_height_ft``, ``required_runway_ft`` (the whole
-        failure grid's at the optimum), ``rto_distance_ft`` and ``cto_distance_ft`` (the two
-        critical failures at the optimum), ``balanced``, ``limited_by``, ``status``,
-        ``critical_case`` (which case sets the grid's required runway), ``failure_points``
-        (points of that grid), ``cdp_heights`` (every CDP height the search flew, by
-        height: ``{cdp_height_ft, rto_distance_ft, cto_distance_ft, rto_outcome,
-        cto_outcome}``, a distance null when its case is not a stop or a success),
-        ``notes``.
-    """
-    grid = p.get("grid") or {}
-    return {
-        "liftoff_speed_kt": _kt(p["liftoff_speed"]),
-        "optimal_cdp_height_ft": _ft(p["optimal_cdp_height"]),
-        "required_runway_ft": _ft(p["required_runway"]),
-        "rto_distance_ft": _ft(p["rto_distance"]),
-        "cto_distance_ft": _ft(p["cto_distance"]),
-        "balanced": bool(p["balanced"]),
-        "limited_by": p["limited_by"],
-        "status": p["status"],
-        "critical_case": grid.get("critical_case"),
-        "failure_points": grid.get("n_points"),
-        "cdp_heights": [_height_output(h) for h in p.get("heights") or ()],
-        "notes": list(p.get("notes") or []),
-    }
-
-
-def _height_output(h: dict) -> dict:
-    """One CDP height the runway search flew: its critical reject and continue (ft)."""
-    def needed(point):
-        ok = point is not None and point["outcome"] in ("stopped", "success")
-        return _ft(point["distance_needed"]) if ok else None
-
-    rto, cto = h.get("rto"), h.get("cto")
-    return {"cdp_height_ft": _ft(h["cdp_height"]), "rto_distance_ft": needed(rto),
-            "cto_distance_ft": needed(cto), "rto_outcome": rto["outcome"] if rto else None,
-            "cto_outcome": cto["outcome"] if cto else None}
-
-
-def runway_points_for_output(result: dict) -> dict:
-    """The JSON form of a :func:`mjroll.runway.optimize_runway` result (ft and kt).
-
-    Returns
-    -------
-    dict
-        ``objective`` (``"runway"``), ``points`` (:func:`runway_point_output`, by speed),
-        ``optimum`` (the ``ok`` speed with the shortest required runway:
-        ``{liftoff_speed_kt, optimal_cdp_height_ft, required_runway_ft, rto_distance_ft,
-        cto_distance_ft, balanced, limited_by}``, or None when no speed is ``ok``),
-        ``toss_kt``, ``toss_added``, ``wall_time_s``. Non-finite numbers are null.
-    """
-    from mjroll.outputs import json_safe
-
-    points = [runway_point_output(p) for p in result["points"]]
-    best = result.get("optimum")
-    optimum = None
-    if best is not None:
-        full = runway_point_output(best)
-        optimum = {k: full[k] for k in ("liftoff_speed_kt", "optimal_cdp_height_ft",
-                                        "required_runway_ft", "rto_distance_ft",
-                                        "cto_distance_ft", "balanced", "limited_by")}
-    return json_safe({"objective": "runway", "points": points, "optimum": optimum,
-                      "toss_kt": _kt(result.get("toss")),
-                      "toss_added": bool(result.get("toss_added")),
-                      "wall_time_s": result.get("wall_time")})
-
-
-POINTS_FILE = "points.jsonl"
-"""``--out DIR``: the finished liftoff speeds, one JSON record per line, as they finish."""
-SUMMARY_FILE = "optimize.json"
-"""``--out DIR``: the final JSON summary (what ``--json`` prints), written at the end."""
-
-
-def run_fingerprint(provenance: dict, search: dict) -> str:
-    """What makes two optimisation runs the same: scenario bytes, ``--set``, search settings.
-
-    Parameters
-    ----------
-    provenance : dict
-        :func:`mjroll.outputs.provenance` of the base scenario (its ``scenario_sha256`` and
-        ``overrides`` are used).
-    search : dict
-        The keyword arguments every :func:`optimal_cdp` gets (``toss`` [m/s] at least).
-
-    Returns
-    -------
-    str
-        16 hex digits of a SHA-256.
-    """
-    import hashlib
-
-    canonical = json.dumps({"scenario_sha256": provenance.get("scenario_sha256"),
-                            "overrides": list(provenance.get("overrides") or ()),
-                            "search": {k: repr(search[k]) for k in sorted(search)}},
-                           sort_keys=True)
-    return hashlib.sha256(canonical.encode("utf-8")).hexdigest()[:16]
-
-
-def points_file(out_dir, fingerprint: str, provenance: dict, *, resume: bool = False,
-                objective: str = "cto"):
-    """The resumable results file of ``mjroll optimize --out DIR`` (:data:`POINTS_FILE`).
-
-    Each record is ``{"id", "liftoff_speed_kt", "fingerprint", "point", "detail_si",
-    "provenance"}``: ``point`` is the speed's entry of the final summary (ft, kt),
-    ``detail_si`` the whole :func:`optimal_cdp` (``objective="runway"``:
-    :func:`mjroll.runway.optimal_cdp_for_runway`) result in SI (m, m/s, s; no histories), from
-    which a resumed run rebuilds the summary exactly, and ``fingerprint`` is
-    :func:`run_fingerprint`: a resume accepts only records of the same scenario file,
-    ``--set`` overrides and search settings (records of speeds not asked for this time are
-    kept in the file and left out of the summary).
-
-    Parameters
-    ----------
-    out_dir : path
-        The ``--out`` folder.
-    fingerprint : str
-        :func:`run_fingerprint` of this run.
-    provenance : dict
-        Stored in each record.
-    resume : bool
-        Skip the speeds already in the file.
-    objective : str
-        ``"cto"`` (:func:`optimize_liftoff_speed`) or ``"runway"``
-        (:func:`mjroll.runway.optimize_runway`): what the records hold.
-
-    Returns
-    -------
-    mjroll.executor.ResultsFile
-        For jobs ``(base, liftoff_speed, search)`` as :func:`optimize_liftoff_speed` (or
-        :func:`mjroll.runway.optimize_runway`) makes.
-    """
-    import hashlib
-
-    from mjroll import executor, outputs
-
-    path = Path(out_dir) / POINTS_FILE
-
-    def key(job):
-        text = f"{fingerprint}|{float(job[1])!r}"
-        return hashlib.sha256(text.encode("utf-8")).hexdigest()[:12]
-
-    point_output = runway_point_output if objective == "runway" else _point_output
-
-    def encode(job, detail):
-        return {"id": key(job), "liftoff_speed_kt": float(job[1]) / KT,
-                "fingerprint": fingerprint, "point": outputs.json_safe(point_output(detail)),
-                "detail_si": outputs.json_safe(_summary_run(detail)), "provenance": provenance}
-
-    def decode(job, record):
-        return record["detail_si"]
-
-    def check(record):
-        if not (isinstance(record.get("detail_si"), dict) and isinstance(record.get("point"), dict)
-                and isinstance(record.get("fingerprint"), str)):
-            return 'not an optimisation record {"id", "fingerprint", "point", "detail_si"}'
-        if record["fingerprint"] != fingerprint:
-            return (f"id {record['id']} is a point of another optimisation (another scenario "
-                    f"file, --set or TOSS); delete {path} or use another --out")
-        return None
-
-    return executor.ResultsFile(path, key=key, resume=resume, encode=encode, decode=decode,
-                                check=check)
-
-
-def parse_speed_range(text: str) -> list[float]:
-    """``"START:STOP:STEP"`` in kt (STOP included when on a step) -> speeds [m/s].
-
-    Raises
-    ------
-    OptimizeError
-        One line naming the option and the value when it is not such a range.
-    """
-    from decimal import Decimal, InvalidOperation
-
-    parts = str(text).split(":")
-    bad = OptimizeError(f"--liftoff-speeds-kt {text!r}: expected START:STOP:STEP in kt with "
-                        f"0 < START <= STOP < 100 and STEP > 0, e.g. 30:75:5")
-    if len(parts) not in (1, 3):
-        raise bad
-    try:
-        start, stop, step = (Decimal(p) for p in (parts if len(parts) == 3
-                                                  else (parts[0], parts[0], "1")))
-    except InvalidOperation:
-        raise bad from None
-    if not (start.is_finite() and stop.is_finite() and step.is_finite()
-            and 0 < start <= stop < 100 and step > 0):
-        raise bad
-    n = int((stop - start) / step)
-    if n > 1000:
-        raise bad
-    return [float(start + i * step) * KT for i in range(n + 1)]
-
-
-RUNWAY_FIGURE = "runway_optimum.png"
-"""``--objective runway --out DIR``: the Fig. 9-style figure
-(:func:`mjroll.plots.plot_runway_optimum`)."""
-
-
-def register(subparsers) -> argparse.ArgumentParser:
-    """Add ``mjroll optimize`` to ``parser.add_subparsers()``; returns its sub-parser."""
-    p = subparsers.add_parser(
-        "optimize", help="optimal CDP height per liftoff speed and the optimal liftoff speed",
-        description="For each liftoff speed the optimal CDP height, then the best liftoff "
-                    "speed. --objective cto (the paper's, default): below TOSS the CDP whose "
-                    "path is tangent to 35 ft, at/above TOSS the CDP at 35 ft, and the "
-                    "shortest continued-takeoff distance (Fig. 9). --objective runway: the "
-                    "CDP with the shortest required runway of a Category A takeoff (the "
-                    "longer of the rejected and the continued takeoff over every failure "
-                    "point, FAR 29.53-29.62), balanced where the two cross.")
-    p.add_argument("scenario", nargs="?", metavar="SCENARIO",
-                   help="scenario file or built-in name (default: paper_fig5 for cto, "
-                        "category_a for runway; runway takes a continued_takeoff too)")
-    p.add_argument("--objective", default="cto", metavar="{cto,runway}",
-                   help="cto: shortest continued-takeoff distance (default); runway: "
-                        "shortest required runway (rejected or continued)")
-    p.add_argument("--liftoff-speeds-kt", required=True, metavar="START:STOP:STEP",
-                   help="liftoff speeds [kt], STOP included, e.g. 30:75:5")
-    p.add_argument("--set", action="append", metavar="KEY=VALUE",
-                   help="override a scenario key, as for 'mjroll run' (repeatable; not the "
-                        "liftoff speed or CDP height, which the optimisation sets)")
-    p.add_argument("--out", metavar="DIR",
-                   help=f"write each finished speed to DIR/{POINTS_FILE} at once and the "
-                        f"summary to DIR/{SUMMARY_FILE} (runway: also the figure "
-                        f"DIR/{RUNWAY_FIGURE})")
-    p.add_argument("--resume", action="store_true",
-                   help=f"continue an interrupted run: skip the speeds already in "
-                        f"DIR/{POINTS_FILE} (needs --out)")
-    p.add_argument("--workers", type=int, metavar="N",
-                   help="worker processes (default: all cores; 1 runs in-process)")
-    p.add_argument("--scheduler", metavar="ADDR",
-                   help="a Dask scheduler address to run the speeds on instead of --workers")
-    p.add_argument("--grid-only", action="store_true",
-                   help="fly only the speeds given: do not add TOSS when they span it")
-    g = p.add_argument_group("runway objective search (coarser is faster)")
-    g.add_argument("--cdp-scan-ft", metavar="H1,H2,...",
-                   help="CDP heights [ft] flown first, 15 to 300, the searched range is "
-                        "theirs (default: 15,25,35,50,70,95,125,160,200,250,300)")
-    g.add_argument("--cdp-tol-ft", type=float, metavar="FT",
-                   help="final bracket on the optimal CDP height [ft] (default 2)")
-    g.add_argument("--spacing-s", type=float, metavar="S",
-                   help="failure points of the check at the optimum every S seconds "
-                        "(default 1)")
-    g.add_argument("--dense-spacing-s", type=float, metavar="S",
-                   help="... and every S seconds near the CDP (default 0.25)")
-    p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--quiet", action="store_true", help="no progress display")
-    p.set_defaults(func=command)
-    return p
-
-
-_SET_BY_OPTIMISATION = ("procedure.liftoff_speed", "procedure.cdp_height")
-
-
-def _check_set(items) -> list[str]:
-    out = []
-    for item in items or ():
-        key = str(item).split("=", 1)[0].strip()
-        if key.startswith(_SET_BY_OPTIMISATION):
-            raise OptimizeError(f"--set {item}: the optimisation sets the liftoff speed and the "
-                                f"CDP height itself; give the speeds with --liftoff-speeds-kt")
-        out.append(str(item))
-    return out
-
-
-_RUNWAY_OPTIONS = ("cdp_scan_ft", "cdp_tol_ft", "spacing_s", "dense_spacing_s")
-
-
-def _check_objective(args) -> str:
-    objective = args.objective
-    if objective not in OBJECTIVES:
-        raise OptimizeError(f"--objective {objective!r}: allowed: {', '.join(OBJECTIVES)}")
-    if objective != "runway":
-        for name in _RUNWAY_OPTIONS:
-            if getattr(args, name, None) is not None:
-                raise OptimizeError(f"--{name.replace('_', '-')}: a setting of the runway "
-                                    f"search; it needs --objective runway")
-    if args.workers is not None and args.scheduler is not None:
-        raise OptimizeError("give --workers or --scheduler, not both")
-    return objective
-
-
-def _in_range(option, value, lo, hi, unit):
-    if not (math.isfinite(value) and lo <= value <= hi):
-        raise OptimizeError(f"{option} {value:g}: allowed {lo:g} to {hi:g} {unit}")
-    return value
-
-
-def _runway_search(args) -> dict:
-    """The keyword arguments of :func:`mjroll.runway.optimal_cdp_for_runway` the command
-    line sets (SI); the defaults are the module's."""
-    from mjroll import runway
-
-    search = {}
-    if args.cdp_scan_ft is not None:
-        bad = OptimizeError(f"--cdp-scan-ft {args.cdp_scan_ft!r}: expected at least two "
-                            f"comma-separated heights from {runway.MIN_CDP / FT:g} to 300 ft, "
-                            f"e.g. 35,70,125")
-        try:
-            heights = sorted({float(h) for h in args.cdp_scan_ft.split(",") if h.strip()})
-        except ValueError:
-            raise bad from None
-        if len(heights) < 2 or not all(math.isfinite(h) and runway.MIN_CDP / FT - 1e-9 <= h
-                                       <= 300.0 for h in heights):
-            raise bad
-        search["scan"] = tuple(h * FT for h in heights)
-        search["lo"], search["hi"] = heights[0] * FT, heights[-1] * FT
-    if args.cdp_tol_ft is not None:
-        search["tol"] = _in_range("--cdp-tol-ft", args.cdp_tol_ft, 0.1, 100.0, "ft") * FT
-    if args.spacing_s is not None:
-        search["spacing"] = _in_range("--spacing-s", args.spacing_s, 0.1, 10.0, "s")
-    if args.dense_spacing_s is not None:
-        search["dense_spacing"] = _in_range("--dense-spacing-s", args.dense_spacing_s, 0.05,
-                                            10.0, "s")
-    return search
-
-
-def command(args) -> int:
-    """Run ``mjroll optimize`` from parsed arguments.
-
-    With ``--out DIR`` each finished liftoff speed is appended to ``DIR/points.jsonl`` at
-    once (:func:`points_file`) and the summary is written to ``DIR/optimize.json`` at the
-    end (atomically), with ``--objective runway`` also the figure
-    ``DIR/runway_optimum.png``; ``--resume`` skips the speeds already in
-    ``DIR/points.jsonl``. Ctrl-C stops the workers at once and keeps the finished speeds.
-    The input and the output folder are checked before anything is flown.
-
-    Returns
-    -------
-    int
-        0 when every speed has a result (whatever its status); 2 for bad input or an
-        unusable output (one line ``mjroll: error: ...`` on stderr); 1 when a worker died.
-        Ctrl-C raises ``KeyboardInterrupt`` for ``mjroll.cli.main`` (status 130).
-    """
-    from mjroll import config, executor, outputs, runway
-
-    debug = getattr(args, "debug", False)
-    out_dir = None
-    try:
-        objective = _check_objective(args)
-        speeds = parse_speed_range(args.liftoff_speeds_kt)
-        overrides = _check_set(args.set)
-        path = _scenario_path(args.scenario or DEFAULT_SCENARIOS[objective])
-        scenario = config.load_scenario(path, overrides=overrides)
-        search = _runway_search(args) if objective == "runway" else {}
-        if args.resume and not args.out:
-            raise OptimizeError("--resume needs --out DIR (the folder of the run to resume)")
-        if args.out:
-            out_dir = outputs.prepare_dir(args.out)
-            if (out_dir / POINTS_FILE).exists() and not args.resume:
-                raise OptimizeError(f"{out_dir / POINTS_FILE}: exists; use --resume to continue "
-                                    f"that run, or another --out")
-        prov = outputs.provenance(scenario, overrides=overrides)
-        if objective == "runway":
-            scenario = runway.category_a_scenario(scenario)
-            toss = runway.scenario_toss(scenario, speeds[0])
-            fingerprint_search = dict(search, objective="runway", toss=toss)
-        else:
-            # Without --set the scenario file is flown as before; with it the loaded scenario.
-            base = scenario if overrides else path
-            toss = scenario_toss(base, speeds[0])
-            fingerprint_search = {"toss": toss}
-        run_options = {"bar": False if (args.quiet or args.json) else None,
-                       "label": "optimize", "unit": "liftoff speeds"}
-        if args.scheduler:
-            run_options["scheduler"] = args.scheduler
-        if out_dir is not None:
-            run_options["results"] = points_file(out_dir, run_fingerprint(prov, fingerprint_search),
-                                                 prov, resume=args.resume, objective=objective)
-        try:
-            if objective == "runway":
-                result = runway.optimize_runway(scenario, speeds, workers=args.workers,
-                                                toss=toss, include_toss=not args.grid_only,
-                                                run_options=run_options, **search)
-            else:
-                result = optimize_liftoff_speed(base, speeds, workers=args.workers,
-                                                progress=False, include_toss=not args.grid_only,
-                                                run_options=run_options, toss=toss)
-        except KeyboardInterrupt:
-            if out_dir is not None:
-                try:
-                    done = len(executor.read_jsonl(out_dir / POINTS_FILE))
-                except (executor.ResultsFileError, OSError):
-                    done = "?"
-                print(f"mjroll optimize: interrupted; {done} finished speeds are in "
-                      f"{out_dir / POINTS_FILE}: rerun with --resume", file=sys.stderr)
-            raise
-    except (OptimizeError, runway.RunwayError, config.ScenarioError, outputs.OutputError,
-            executor.ResultsFileError, executor.ExecutorError, executor.WorkerError) as err:
-        hint = "; the finished speeds are kept: rerun with --resume" if out_dir else ""
-        return executor.command_error(err, debug=debug, hint=hint)
-    if objective == "runway":
-        out = runway_points_for_output(result)
-        out["recognition_time_s"] = scenario.engine_failure.recognition_time
-    else:
-        out = points_for_output(result)
-    out["provenance"] = prov
-    if out_dir is not None:
-        try:
-            outputs.atomic_write_text(out_dir / SUMMARY_FILE,
-                                      json.dumps(out, indent=2, allow_nan=False) + "\n")
-            if objective == "runway":
-                from mjroll.plots import plot_runway_optimum
-
-                plot_runway_optimum(result, out_dir / RUNWAY_FIGURE)
-        except outputs.OutputError as err:
-            print(f"mjroll: error: {err}", file=sys.stderr)
-            return 2
-    if args.json:
-        json.dump(out, sys.stdout, allow_nan=False)
-        sys.stdout.write("\n")
-        return 0
-    if objective == "runway":
-        _print_runway(out, path, out_dir)
-        return 0
-    added = ("; added to the speeds: the optimum at or above TOSS is at TOSS"
-             if out["toss_added"] else "")
-    print(f"mjroll optimize: {path} (TOSS {out['toss_kt']:.1f} kt{added})")
-    print(f"  {'V_LO [kt]':>9}  {'CDP [ft]':>8}  {'CTO [ft]':>8}  status")
-    for p in out["points"]:
-        cdp = "-" if p["optimal_cdp_height_ft"] is None else f"{p['optimal_cdp_height_ft']:.1f}"
-        cto = "-" if p["cto_distance_ft"] is None else f"{p['cto_distance_ft']:.0f}"
-        print(f"  {p['liftoff_speed_kt']:9.1f}  {cdp:>8}  {cto:>8}  {p['status']}")
-    for o in out["optimum"]:
-        tag = " (shortest)" if o["overall"] else ""
-        print(f"  optimum {o['regime']}: {o['liftoff_speed_kt']:.1f} kt, CDP "
-              f"{o['optimal_cdp_height_ft']:.1f} ft, CTO {o['cto_distance_ft']:.0f} ft{tag}")
-    if out_dir is not None:
-        print(f"  wrote {out_dir / SUMMARY_FILE} and {out_dir / POINTS_FILE}")
-    print(f"  ({out['wall_time_s']:.0f} s wall)")
-    return 0
-
-
-def _print_runway(out, path, out_dir) -> None:
-    """The table of ``mjroll optimize --objective runway`` (from its JSON form)."""
-    def f(value, spec):
-        return "-" if value is None else format(value, spec)
-
-    added = "; added to the speeds" if out["toss_added"] else ""
-    print(f"mjroll optimize --objective runway: {path} (TOSS {f(out['toss_kt'], '.1f')} kt"
-          f"{added}; recognition time {out['recognition_time_s']:g} s)")
-    print(f"  {'V_LO [kt]':>9}  {'CDP [ft]':>8}  {'RTO [ft]':>8}  {'CTO [ft]':>8}  "
-          f"{'runway [ft]':>11}  {'limited by':<10}  status")
-    for p in out["points"]:
-        print(f"  {p['liftoff_speed_kt']:9.1f}  {f(p['optimal_cdp_height_ft'], '8.1f')}  "
-              f"{f(p['rto_distance_ft'], '8.0f')}  {f(p['cto_distance_ft'], '8.0f')}  "
-              f"{f(p['required_runway_ft'], '11.0f')}  {p['limited_by'] or '-':<10}  "
-              f"{p['status']}")
-    for p in out["points"]:
-        for note in p["notes"]:
-            print(f"  note {p['liftoff_speed_kt']:.1f} kt: {note}")
-    o = out["optimum"]
-    if o is None:
-        print("  no optimum: no liftoff speed has a safe procedure")
-    else:
-        how = ("balanced: the rejected and the continued takeoff need the same distance"
-               if o["balanced"] else
-               f"not balanced: the {'continued' if o['limited_by'] == 'cto' else 'rejected'}"
-               f" takeoff sets it")
-        print(f"  optimum: {o['liftoff_speed_kt']:.1f} kt, CDP {o['optimal_cdp_height_ft']:.1f} "
-              f"ft, required runway {o['required_runway_ft']:.0f} ft (RTO "
-              f"{o['rto_distance_ft']:.0f} ft, CTO {o['cto_distance_ft']:.0f} ft; {how})")
-    if out_dir is not None:
-        print(f"  wrote {out_dir / SUMMARY_FILE}, {out_dir / POINTS_FILE} and "
-              f"{out_dir / RUNWAY_FIGURE}")
-    print(f"  ({out['wall_time_s']:.0f} s wall)")

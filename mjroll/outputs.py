@@ -51,6 +51,7 @@ import unicodedata
 from pathlib import Path
 from typing import Iterable, Iterator
 
+import mjroll
 from mjroll import atmosphere, units
 
 __all__ = [
@@ -449,8 +450,6 @@ def file_sha256(path) -> str | None:
 
 
 def _version() -> str:
-    import mjroll
-
     return mjroll.__version__
 
 

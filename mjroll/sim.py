@@ -38,6 +38,7 @@ from mjroll.frames import aero_rates, euler_from_quat
 from mjroll.metrics import rejected_takeoff_metrics, takeoff_metrics
 from mjroll.phases import TakeoffPhases, TakeoffPlan
 from mjroll.pilots import PilotError, resolve_pilot
+from mjroll.speeds import derived_speeds, takeoff_speeds
 from mjroll.types import Command, Observation
 from mjroll.vehicle import WHEELS, SimulationError, Vehicle
 
@@ -464,31 +465,12 @@ class Takeoff(Procedure):
         oei_torque = proc.oei_torque if proc.oei_torque is not None else self.oei_torque_available
         if oei_torque > takeoff_torque:  # a lapsed AEO rating below the OEI one: cannot happen
             oei_torque = takeoff_torque  # with these ratings, but never ask for more than P_TO
-        self.speeds = {"toss": math.nan, "v_y": math.nan, "v_min": math.nan}
-        toss = proc.toss
-        why = ""
-        # the derived speeds (trims): TOSS when it is not given, V_MIN for the warnings and
-        # V_Y for a liftoff above TOSS; an all-engines takeoff with a given TOSS needs none
-        if toss is None or proc.kind != "all_engines_takeoff":
-            try:
-                self.speeds = self._derived_speeds()
-            except RuntimeError as exc:  # a trim the derived speeds need did not converge
-                why = str(exc)
-            else:
-                why = ("no airspeed gives 100 ft/min on the one-engine contingency torque "
-                       f"({100 * self.oei_torque_available:.1f} %)")
         env = scenario.environment
-        if toss is None:
-            toss = self.speeds.get("toss", math.nan)
-            if not math.isfinite(toss):
-                if proc.kind == "continued_takeoff":
-                    self.abort = ("no_toss", f"no takeoff safety speed at "
-                                  f"{vehicle.gross_mass / units.LB:.0f} lb, "
-                                  f"{env.pressure_altitude / units.FT:.0f} ft, "
-                                  f"{env.temperature - units.ZERO_CELSIUS:.0f} degC: {why}")
-                toss = math.inf  # all engines: the gains rise from liftoff, no OEI phase
-        v_y = self.speeds.get("v_y", math.nan)
-        v_min = self.speeds.get("v_min", math.nan)
+        sp = takeoff_speeds(proc, env, vehicle.gross_mass, self.oei_torque_available,
+                            self._derived_speeds)
+        self.speeds, toss, v_y, v_min = sp.derived, sp.toss, sp.v_y, sp.v_min
+        if sp.no_toss is not None:
+            self.abort = ("no_toss", sp.no_toss)
         if math.isfinite(toss) and math.isfinite(v_min) and toss < v_min:
             self.warnings.append(f"TOSS {toss / units.KT:.1f} kt is below V_MIN "
                                  f"{v_min / units.KT:.1f} kt (one-engine level flight)")
@@ -554,10 +536,7 @@ class Takeoff(Procedure):
         self.cs = np.zeros(loop.N_CS)
 
     def _derived_speeds(self):
-        from mjroll.trim import cached_derived_speeds
-        env = self.scenario.environment
-        return cached_derived_speeds(self.vehicle, self.flight.data, self.vehicle.gross_mass,
-                                     env.pressure_altitude, env.temperature)
+        return derived_speeds(self.vehicle, self.scenario.environment, self.flight.data)
 
     @property
     def phase(self):

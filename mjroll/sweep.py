@@ -60,7 +60,6 @@ before it changes anything; only then is a last line cut short by a kill removed
 
 from __future__ import annotations
 
-import argparse
 import decimal
 import difflib
 import hashlib
@@ -76,7 +75,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 import yaml
 
-from mjroll import config, executor
+from mjroll import config, executor, outputs, sim
 
 __all__ = [
     "MAX_POINTS",
@@ -84,13 +83,11 @@ __all__ = [
     "SweepPoint",
     "SweepSpec",
     "WALL_CLOCK_KEYS",
-    "command",
     "expand_grid",
     "grid_values",
     "load_sweep",
     "point_id",
     "read_results",
-    "register",
     "run_point",
     "run_sweep",
 ]
@@ -545,13 +542,9 @@ def run_point(scenario_path: str, overrides: Mapping[str, Any],
         ``provenance`` from :func:`mjroll.outputs.provenance` (its ``conditions`` are None
         when the scenario could not be built).
     """
-    from mjroll import outputs
-
     overrides = dict(overrides)
     scenario = None
     try:
-        from mjroll import sim
-
         scenario = config.load_scenario(scenario_path, _override_strings(overrides))
         result = sim.run(scenario)
         summary = sim.summary_for_output(result.summary)
@@ -701,53 +694,3 @@ def run_sweep(spec_path, *, workers: int | None = None, scheduler: str | None = 
 # --------------------------------------------------------------------------------------------
 
 
-def register(subparsers) -> argparse.ArgumentParser:
-    """Add ``mjroll sweep`` to ``parser.add_subparsers()``; returns its sub-parser."""
-    p = subparsers.add_parser(
-        "sweep", help="run a scenario over a grid of overrides (results as JSON lines)",
-        description="Run a sweep spec (scenario + grid of overrides) on all cores or a Dask "
-                    "cluster; each finished point is appended to the results file at once.")
-    p.add_argument("spec", metavar="SPEC.yaml", help="sweep spec file")
-    p.add_argument("--workers", type=int, metavar="N",
-                   help="local worker processes (default: all cores; 1 runs in-process)")
-    p.add_argument("--scheduler", metavar="ADDRESS",
-                   help=f"run on a Dask cluster, e.g. tcp://host:8786 ({CLUSTER_HINT})")
-    p.add_argument("--resume", action="store_true",
-                   help="continue an interrupted sweep: skip the points already in the results")
-    p.add_argument("--quiet", action="store_true", help="no progress display")
-    p.set_defaults(func=command)
-    return p
-
-
-def command(args) -> int:
-    """Run ``mjroll sweep`` from parsed arguments.
-
-    Returns
-    -------
-    int
-        0 when every point has a result (whatever its outcome); 2 for a bad spec or option
-        (one line ``mjroll: error: ...`` on stderr); 1 when a worker failed.
-    """
-    debug = getattr(args, "debug", False)
-    try:
-        records = run_sweep(args.spec, workers=args.workers, scheduler=args.scheduler,
-                            resume=args.resume, progress=False if args.quiet else None)
-    except SweepError as err:
-        if debug:
-            raise
-        print(f"mjroll: error: {err}", file=sys.stderr)
-        return 2
-    except RuntimeError as err:
-        if debug:
-            raise
-        print(f"mjroll: error: {config._one_line(err)}; the results so far are kept: rerun "
-              "with --resume", file=sys.stderr)
-        return 1
-    outcomes: dict[str, int] = {}
-    for r in records:
-        name = str(r["summary"].get("outcome"))
-        outcomes[name] = outcomes.get(name, 0) + 1
-    counts = ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items()))
-    spec = load_sweep(args.spec, validate=False)
-    print(f"mjroll sweep: {len(records)} points in {spec.results_path} ({counts})")
-    return 0

@@ -258,7 +258,7 @@ def _fake_point(v, status="ok", limited_by="balanced"):
 
 
 def test_runway_optimisation_adds_toss_when_the_speeds_span_it(monkeypatch):
-    from mjroll import optimize, runway
+    from mjroll import executor, runway
 
     flown = []
 
@@ -266,7 +266,7 @@ def test_runway_optimisation_adds_toss_when_the_speeds_span_it(monkeypatch):
         flown.append([job[1] for job in jobs])
         return [_fake_point(job[1]) for job in jobs]
 
-    monkeypatch.setattr(optimize, "map_jobs", fake_map)
+    monkeypatch.setattr(executor, "map_jobs", fake_map)  # the runway search's map
     spanned = runway.optimize_runway("category_a", [70 * KT, 40 * KT], workers=1,
                                      toss=61 * KT, include_toss=True)
     grid = runway.optimize_runway("category_a", [40 * KT, 70 * KT], workers=1, toss=61 * KT)

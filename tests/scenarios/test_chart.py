@@ -35,7 +35,7 @@ from pathlib import Path
 
 import pytest
 
-from mjroll import chart, cli
+from mjroll import chart, chart_run, cli
 from mjroll.units import FT, KT
 
 REPO = Path(__file__).resolve().parents[2]
@@ -208,7 +208,7 @@ def _linear_runway(monkeypatch, *, feet_at_12000, feet_per_lb, bad_above=None):
                                "cto_distance": None, "status": "off", "regime": None},
                 "runway_speeds": [], "cto_speeds": [], "takeoffs_flown": 7, "fallbacks": 0}
 
-    monkeypatch.setattr(chart, "_condition_job", job)
+    monkeypatch.setattr(chart_run, "_condition_job", job)
     return asked
 
 

@@ -596,7 +596,7 @@ def test_optimize_runway_refuses_to_resume_a_cto_run(tmp_path):
 def test_optimize_runway_resumed_record_rebuilds_the_same_summary(tmp_path, monkeypatch):
     # One speed's result as optimal_cdp_for_runway returns it: numpy floats, a tuple, an
     # infinite number, nested failure points.
-    from mjroll import optimize, runway, units
+    from mjroll import executor, optimize, runway, units
 
     ft, kt = units.FT, units.KT
     point = {"at": "time", "time": np.float64(58.81), "distance": 700.0, "height": 30.0,
@@ -623,7 +623,7 @@ def test_optimize_runway_resumed_record_rebuilds_the_same_summary(tmp_path, monk
     assert results.check(json.loads(line)) is None
 
     def summary(value):
-        monkeypatch.setattr(optimize, "map_jobs", lambda func, jobs, workers=None, progress=None,
+        monkeypatch.setattr(executor, "map_jobs", lambda func, jobs, workers=None, progress=None,
                             **kw: [value])
         result = runway.optimize_runway("category_a", [45 * kt], workers=1, toss=61 * kt)
         out = optimize.runway_points_for_output(result)

@@ -1,0 +1,86 @@
+"""The command line is a skin: ``mjroll --help``, ``mjroll CMD --help`` and the cheap commands
+import neither numba nor MuJoCo (the commands import the library inside the command function;
+:mod:`mjroll.commands`).
+
+Each case runs in a new interpreter (the test process has imported everything already) and
+reads ``sys.modules`` after :func:`mjroll.cli.main` returns or exits.
+"""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from mjroll.commands import COMMAND_MODULES
+
+HEAVY = ("numba", "mujoco")
+
+PROBE = """
+import json, sys
+from mjroll import cli
+try:
+    code = cli.main(sys.argv[1:])
+except SystemExit as exc:
+    code = exc.code
+sys.stderr.write("MODULES " + json.dumps({"code": code, "heavy": sorted(
+    m for m in sys.modules if m.split(".")[0] in %r)}) + "\\n")
+""" % (HEAVY,)
+
+
+def _commands() -> list[str]:
+    """Every command ``mjroll --help`` lists (read from the parser, not typed here)."""
+    from mjroll.commands import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    return sorted(sub.choices)
+
+
+def _probe(argv):
+    done = subprocess.run([sys.executable, "-c", PROBE, *argv], capture_output=True, text=True,
+                          timeout=120)
+    line = [ln for ln in done.stderr.splitlines() if ln.startswith("MODULES ")]
+    assert line, done.stderr[-2000:]
+    return json.loads(line[-1][len("MODULES "):]), done
+
+
+def test_every_command_module_registers_commands():
+    names = _commands()
+    assert {"run", "validate", "trim", "chart", "max-weight", "optimize", "runway"} <= set(names)
+    assert len(COMMAND_MODULES) >= 9
+
+
+def test_the_probe_sees_a_heavy_import():
+    """The check could fail: a process that imports the simulation is seen doing so."""
+    done = subprocess.run([sys.executable, "-c", "import sys, mjroll.sim; print(sorted(m for m "
+                           "in sys.modules if m.split('.')[0] in ('numba', 'mujoco')))"],
+                          capture_output=True, text=True, timeout=120)
+    assert "numba" in done.stdout and "mujoco" in done.stdout, done.stderr[-2000:]
+
+
+@pytest.mark.parametrize("argv", [["--help"]] + [[c, "--help"] for c in (
+    "run", "validate", "scenarios", "trim", "speeds", "power-curve", "plot", "sweep", "render",
+    "optimize", "figures", "runway", "chart", "max-weight")])
+def test_help_imports_neither_numba_nor_mujoco(argv):
+    got, done = _probe(argv)
+    assert got["code"] == 0, done.stderr[-2000:]
+    assert got["heavy"] == [], f"mjroll {' '.join(argv)} imported {got['heavy']}"
+    assert "usage: mjroll" in done.stdout
+
+
+def test_the_help_cases_cover_every_command():
+    covered = {"run", "validate", "scenarios", "trim", "speeds", "power-curve", "plot", "sweep",
+               "render", "optimize", "figures", "runway", "chart", "max-weight"}
+    assert set(_commands()) == covered
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "validate's pilot check is mjroll.sim.check_runnable (sim imports the loop: numba, MuJoCo) "
+    "and main() imports mjroll.sim.NotAvailableError and mjroll.forces.AircraftDataError before "
+    "any command runs; both pieces belong to the error-handling and procedure work of issue 18"))
+@pytest.mark.parametrize("argv", [["validate", "paper_fig5"], ["scenarios"]])
+def test_cheap_commands_import_neither_numba_nor_mujoco(argv):
+    got, done = _probe(argv)
+    assert got["code"] == 0, done.stderr[-2000:]
+    assert got["heavy"] == [], f"mjroll {' '.join(argv)} imported {got['heavy']}"
