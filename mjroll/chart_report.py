@@ -24,6 +24,7 @@ __all__ = ["condition_for_output", "CSV_COLUMNS", "csv_text", "fingerprint",
 
 FT, KT = units.FT, units.KT
 
+
 def _ft(x):
     return None if x is None else float(x) / FT
 

@@ -26,6 +26,7 @@ __all__ = ["run_chart", "weight_limits_lb", "max_weight"]
 
 FT, LB = units.FT, units.LB
 
+
 def _condition_job(args):
     """One condition (a picklable job): ``(scenario_path, fixed, condition, search, warm,
     inner_workers, scheduler)`` -> the SI result of :func:`evaluate_condition`."""

@@ -14,9 +14,6 @@ the one place that says how they are found:
   reason) and any takeoff uses ``inf`` (no one-engine phase).
 
 An all-engines takeoff with a given TOSS needs no trim at all (its V_MIN and V_Y stay NaN).
-Importing this module is cheap (the trim, the engine and the vehicle are imported when a
-speed is first computed): the optimisers and the chart read :data:`TOSS_MATCH` from it, and
-the command line reads their constants for its help.
 
 Symbols: TOSS takeoff safety speed, V_MIN the lowest one-engine level-flight speed, V_Y the
 best-rate-of-climb speed, all true airspeeds [m/s].
@@ -29,6 +26,9 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from mjroll import units
+from mjroll.engine import Engine
+from mjroll.trim import cached_derived_speeds
+from mjroll.vehicle import Vehicle
 
 __all__ = ["TOSS_MATCH", "TakeoffSpeeds", "derived_speeds", "takeoff_speeds",
            "scenario_speeds", "scenario_toss"]
@@ -60,8 +60,6 @@ def derived_speeds(vehicle, environment, data=None) -> dict:
 
     Raises RuntimeError when a trim they need does not converge.
     """
-    from mjroll.trim import cached_derived_speeds  # light import of this module (TOSS_MATCH)
-
     data = vehicle.aircraft_data if data is None else data
     return cached_derived_speeds(vehicle, data, vehicle.gross_mass,
                                  environment.pressure_altitude, environment.temperature)
@@ -123,11 +121,7 @@ def scenario_speeds(scenario, vehicle=None) -> TakeoffSpeeds:
     vehicle : mjroll.vehicle.Vehicle, optional
         The scenario's vehicle when already built (default: built here, mass and model).
     """
-    from mjroll.engine import Engine
-
     if vehicle is None:
-        from mjroll.vehicle import Vehicle
-
         # the trim reads the mass, the geometry and the data only (not the timestep,
         # integrator, friction or runway slope the simulation sets)
         vehicle = Vehicle(gross_mass=scenario.vehicle.gross_weight, model=scenario.vehicle.model)

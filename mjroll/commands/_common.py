@@ -17,6 +17,7 @@ DEFAULT_NOTE = (
     "liftoff at 45 KTAS, engine failure at the 74-ft decision point)"
 )
 
+
 class InputError(ValueError):
     """A bad command-line value: the message names the option, the value and what is allowed."""
 
