@@ -89,9 +89,8 @@ from pathlib import Path
 
 import numpy as np
 
-from mjroll import config, sim, speeds, units
+from mjroll import config, forking, sim, speeds, units
 from mjroll.executor import map_jobs
-from mjroll.forking import CdpForks
 from mjroll.optimize_report import (  # noqa: F401 - the outputs, re-exported
     _summary_run, DEFAULT_SCENARIOS, OBJECTIVES, OptimizeError, parse_speed_range,
     POINTS_FILE, points_file, points_for_output, run_fingerprint, RUNWAY_FIGURE,
@@ -459,7 +458,7 @@ def optimal_cdp(base_scenario, liftoff_speed, *, lo=DEFAULT_LO, hi=DEFAULT_HI, t
     runs = []
     cache = {}
 
-    forks = CdpForks(_scenario(base_scenario, v, 0.5 * (lo + hi)))
+    forks = forking.CdpForks(_scenario(base_scenario, v, 0.5 * (lo + hi)))
 
     def evaluate(h):
         key = round(float(h), 9)

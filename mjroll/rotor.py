@@ -222,6 +222,13 @@ from mjroll._jit import njit
 from mjroll.params import parameter
 from mjroll.rotor_algebra import _flap_matrix, _flap_rhs, _load_integrals, _thrust_integral
 
+ALGEBRA_SHA256 = "936236441f8f5e9c55388276853151eed3a25bdf11eb922cc1c971970a267687"
+"""SHA-256 of the generated block of :mod:`mjroll.rotor_algebra` the kernels here call.
+numba's on-disk cache (``cache=True``) is keyed on a kernel's own source file, not on the
+functions it calls from another module: ``tools/derive_rotor.py --write`` rewrites this line
+with the algebra, so that new algebra also changes this file and the kernels that call it
+are compiled again (``tests/unit/test_rotor_algebra.py`` checks that the two agree)."""
+
 # ---------------------------------------------------------------------------------------------
 # Parameter array layout
 # ---------------------------------------------------------------------------------------------

@@ -12,8 +12,7 @@ import math
 
 import numpy as np
 
-from mjroll import executor, speeds as speeds_, units
-from mjroll.forking import CdpForks, FailureForks
+from mjroll import executor, forking, speeds as speeds_, units
 from mjroll.runway_required import (
     _chunks, _load, _workers, category_a_scenario, decision_boundary, DENSE_SPACING, fly_failure,
     point_from_result, required_runway, RunwayError, SPACING, SUCCESS_OUTCOMES,
@@ -48,7 +47,7 @@ def critical_pair(scenario, t_reach=None, forks=None) -> dict:
         such failure), ``boundary`` (:func:`decision_boundary`), ``t_reach`` [s].
     """
     if forks is None:
-        forks = FailureForks(scenario)
+        forks = forking.FailureForks(scenario)
     if t_reach is None:
         t_reach = forks.cdp_time()
     if t_reach is None:
@@ -73,7 +72,7 @@ def _pair_at(cdp_forks, scenario, cdp):
     roll of ``cdp_forks`` (:class:`mjroll.forking.CdpForks`)."""
     proc = dataclasses.replace(scenario.procedure, cdp_height=float(cdp))
     sc = dataclasses.replace(scenario, procedure=proc)
-    forks = FailureForks(sc, simulation=cdp_forks.start(float(cdp)))
+    forks = forking.FailureForks(sc, simulation=cdp_forks.start(float(cdp)))
     return dict(critical_pair(sc, forks=forks), cdp_height=float(cdp))
 
 
@@ -83,7 +82,7 @@ def _heights_job(args):
     scheduled from liftoff to the CDP, so each height has its own all-engines path; they
     share the ground roll (:class:`mjroll.forking.CdpForks`)."""
     scenario, heights = args
-    cf = CdpForks(scenario)
+    cf = forking.CdpForks(scenario)
     return [_pair_at(cf, scenario, h) for h in heights]
 
 
@@ -174,7 +173,7 @@ def optimal_cdp_for_runway(base, liftoff_speed, *, toss=None, lo=MIN_CDP, hi=300
                     cache[round(r["cdp_height"], 4)] = r
         else:
             if not local:
-                local.append(CdpForks(scenario))
+                local.append(forking.CdpForks(scenario))
             for hgt in todo:
                 cache[round(hgt, 4)] = _pair_at(local[0], scenario, hgt)
         return [cache[round(float(h), 4)] for h in heights]

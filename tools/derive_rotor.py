@@ -37,6 +37,7 @@ What it does (the model is defined in the docstring of ``mjroll/rotor.py``):
 """
 
 import argparse
+import hashlib
 import pathlib
 import re
 
@@ -308,6 +309,16 @@ def main():
             raise SystemExit(f"markers not found in {TARGET}")
         TARGET.write_text(pat.sub(lambda m: text, src))
         print(f"wrote {TARGET}")
+        # the kernels that call the algebra live in rotor.py: numba's cache is keyed on
+        # their file, so the algebra's hash there makes a new algebra recompile them
+        rotor = ROOT / "mjroll" / "rotor.py"
+        digest = hashlib.sha256(text.encode()).hexdigest()
+        code, n = re.subn(r'^ALGEBRA_SHA256 = "[0-9a-f]*"$', f'ALGEBRA_SHA256 = "{digest}"',
+                          rotor.read_text(), flags=re.M)
+        if n != 1:
+            raise SystemExit(f"ALGEBRA_SHA256 not found in {rotor}")
+        rotor.write_text(code)
+        print(f"wrote {rotor} (ALGEBRA_SHA256)")
     else:
         print(text)
 

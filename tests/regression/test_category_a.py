@@ -277,10 +277,10 @@ def test_runway_optimisation_adds_toss_when_the_speeds_span_it(monkeypatch):
 
 
 def test_runway_figure_explains_unsafe_and_failed_speeds(monkeypatch, tmp_path):
-    from mjroll import plots
+    from mjroll import plots, plots_runs
 
     figures = []
-    monkeypatch.setattr(plots, "_save", lambda fig, path, dpi: figures.append(fig) or path)
+    monkeypatch.setattr(plots_runs, "_save", lambda fig, path, dpi: figures.append(fig) or path)
     points = [_fake_point(40 * KT, "failed", None), _fake_point(45 * KT),
               _fake_point(50 * KT, limited_by="cto"), _fake_point(55 * KT, "unsafe", "rto"),
               _fake_point(61 * KT, limited_by="rto"), _fake_point(35 * KT, "not_possible", None)]
@@ -306,7 +306,7 @@ def test_runway_figure_explains_unsafe_and_failed_speeds(monkeypatch, tmp_path):
 def _synthetic_pairs(monkeypatch, rto_ft, cto_ft):
     """Replace the flown critical pair of each CDP height by closed forms of the height [ft]
     (None: that case is unsafe), so the CDP search can be checked against a brute force."""
-    from mjroll import forking, runway
+    from mjroll import forking, runway_cdp
 
     monkeypatch.setattr(forking, "CdpForks", lambda scenario: None)
 
@@ -321,7 +321,7 @@ def _synthetic_pairs(monkeypatch, rto_ft, cto_ft):
         return {"cdp_height": float(cdp), "t_reach": 0.0, "boundary": None,
                 "rto": point(rto_ft(h), "stopped"), "cto": point(cto_ft(h), "success")}
 
-    monkeypatch.setattr(runway, "_pair_at", pair)
+    monkeypatch.setattr(runway_cdp, "_pair_at", pair)
 
 
 def _brute_force(rto_ft, cto_ft, lo=15.0, hi=300.0, step=0.01):
