@@ -222,6 +222,18 @@ from mjroll._jit import njit
 from mjroll.params import parameter
 from mjroll.rotor_algebra import _flap_matrix, _flap_rhs, _load_integrals, _thrust_integral
 
+__all__ = ["ALGEBRA_SHA256", "P_RADIUS", "P_CHORD", "P_N_BLADES", "P_HINGE_OFFSET", "P_TWIST",
+    "P_LIFT_SLOPE", "P_DELTA0", "P_DELTA2", "P_TIP_LOSS", "P_ROOT_CUTOUT", "P_FLAP_INERTIA",
+    "P_FLAP_MASS_MOMENT", "P_BLADE_MASS", "P_FLAP_SPRING", "P_FLAP_DAMPER", "P_DELTA3",
+    "P_OMEGA_NOMINAL", "P_GE_MIN_Z_OVER_R", "P_INDUCED_FACTOR", "P_INDUCED_FACTOR_MU",
+    "P_GE_MODEL", "P_SIZE", "OUT_FX", "OUT_FY", "OUT_FZ", "OUT_MX", "OUT_MY", "OUT_MZ", "OUT_Q",
+    "OUT_POWER", "OUT_T", "OUT_H", "OUT_Y", "OUT_A0", "OUT_A1", "OUT_B1", "OUT_LAMBDA_I", "OUT_VI",
+    "OUT_CT", "OUT_MU", "OUT_CHI", "OUT_KG", "OUT_N_ITER", "OUT_LAMBDA", "OUT_LAMBDA_REF",
+    "OUT_SIZE", "INFLOW_MAX_ITER", "INFLOW_TOL", "GE_NONE", "GE_CHEESEMAN_BENNETT", "GE_HAYDEN",
+    "GROUND_EFFECT_MODELS", "HAYDEN_A", "HAYDEN_B", "RotorParams", "RotorResult", "RotorResult",
+    "ground_effect_deficit", "ground_effect_factor", "rotor_kernel", "rotor_eval", "rotor_loads",
+    "tail_rotor_fin_correction", "TailFinParams", "rotor_params_from_dict"]
+
 ALGEBRA_SHA256 = "936236441f8f5e9c55388276853151eed3a25bdf11eb922cc1c971970a267687"
 """SHA-256 of the generated block of :mod:`mjroll.rotor_algebra` the kernels here call.
 numba's on-disk cache (``cache=True``) is keyed on a kernel's own source file, not on the
