@@ -39,6 +39,8 @@ import functools
 import os
 import re
 
+from mjroll.errors import InputDataError
+
 ENTRY_POINT_GROUP = "mjroll.pilots"
 ALLOW_CODE_ENV = "MJROLL_ALLOW_PILOT_CODE"
 
@@ -49,9 +51,6 @@ NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
 CODE_PATH_RE = re.compile(r"^[A-Za-z_]\w*(\.[A-Za-z_]\w*)*:[A-Za-z_]\w*$", re.ASCII)
 REQUIRED_METHODS = ("reset", "step")
 REQUIRED_KWARGS = ("dt", "gain_scale", "gains_file")
-
-
-from mjroll.errors import InputDataError  # noqa: E402 (the one input-error base)
 
 
 class PilotError(InputDataError):
