@@ -4,3 +4,21 @@ import os
 
 # Never open a window or need a display in tests.
 os.environ.setdefault("MUJOCO_GL", "egl")
+
+import pathlib
+
+import pytest
+
+FAST_TIERS = ("unit", "model")
+"""Folders whose tests make the fast tier (``pytest -m "not slow"``), with every test marked
+``fast`` elsewhere (the command smoke tests). Everything else (the scenario and regression
+tiers: whole takeoffs, sweeps, charts, videos, subprocess command lines) is marked ``slow``
+here, so a new test file lands in the tier of its folder without a marker to remember. A test
+in a fast folder that flies whole takeoffs carries ``@pytest.mark.slow`` itself."""
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        tier = pathlib.Path(str(item.fspath)).parent.name
+        if tier not in FAST_TIERS and item.get_closest_marker("fast") is None:
+            item.add_marker(pytest.mark.slow)
