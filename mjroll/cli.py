@@ -76,7 +76,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     from mjroll.errors import InputDataError
     from mjroll.outputs import OutputError
-    from mjroll.sim import NotAvailableError
+    from mjroll.runnable import NotAvailableError
 
     if getattr(args, "allow_pilot_code", False):
         from mjroll import pilots

@@ -33,6 +33,8 @@ from mjroll.flight import Flight
 from mjroll.metrics import rejected_takeoff_metrics, takeoff_metrics
 from mjroll.phases import TakeoffPhases, TakeoffPlan
 from mjroll.pilots import PilotError, resolve_pilot
+# what run refuses before simulating, checked without this module (mjroll validate); re-exported
+from mjroll.runnable import NotAvailableError, check_runnable, pilot_gains_file  # noqa: F401
 from mjroll.speeds import derived_speeds, takeoff_speeds
 from mjroll.types import Command, Observation
 from mjroll.vehicle import WHEELS, SimulationError, Vehicle
@@ -805,10 +807,6 @@ def available_procedures() -> tuple[str, ...]:
     return tuple(PROCEDURES)
 
 
-class NotAvailableError(RuntimeError):
-    """The scenario asks for something this version of mjroll cannot run yet."""
-
-
 # --------------------------------------------------------------------------- run
 def scenario_torques(scenario) -> dict:
     """The torques a takeoff scenario flies [%]: commanded (the scenario's, or the engine
@@ -833,49 +831,6 @@ def scenario_torques(scenario) -> dict:
         "takeoff_torque_available_pct": takeoff,
         "oei_torque_available_pct": oei,
     }
-
-
-def pilot_gains_file(scenario, spec):
-    """The gains file a scenario's pilot flies with: ``pilot.gains_file`` if given, else the
-    vehicle's gains for that (registered) pilot, else None."""
-    if scenario.pilot.gains_file is not None:
-        return scenario.pilot.gains_file
-    from mjroll.pilots import registered_pilots
-
-    name = scenario.pilot.controller
-    for registered, target in registered_pilots().items():
-        if name == target:  # the code path of a registered pilot: its gains too
-            name = registered
-    return spec.gains_file(name)
-
-
-def check_runnable(scenario) -> None:
-    """Refuse, before anything is simulated, what :func:`run` would refuse: a procedure this
-    version cannot fly, a takeoff without a pilot, a pilot that does not resolve or cannot be
-    built (its gains file included). Raises :class:`NotAvailableError` (one line)."""
-    kind = scenario.procedure.kind
-    if kind not in PROCEDURES:
-        raise NotAvailableError(
-            f"{scenario.source}: procedure.kind = {kind!r}: not available; available: "
-            f"{', '.join(PROCEDURES)}")
-    if not issubclass(PROCEDURES[kind], Takeoff):
-        return
-    pilot = scenario.pilot
-    if pilot.controller == "none":
-        raise NotAvailableError(
-            f"{scenario.source}: pilot.controller = 'none': procedure.kind = {kind!r} needs a "
-            f"pilot; allowed: a registered pilot such as 'paper'")
-    from mjroll.vehicles import vehicle_spec
-
-    try:
-        cls = resolve_pilot(pilot.controller, scenario.source)
-        cls(dt=1.0 / pilot.update_rate, gain_scale=pilot.gain_scale,
-            gains_file=pilot_gains_file(scenario, vehicle_spec(scenario.vehicle.model)))
-    except PilotError as exc:
-        raise NotAvailableError(str(exc)) from None
-    except (ValueError, TypeError, OSError) as exc:
-        raise NotAvailableError(f"{scenario.source}: pilot.controller = "
-                                f"{pilot.controller!r}: {exc}") from None
 
 
 def build_vehicle(scenario) -> Vehicle:

@@ -99,9 +99,9 @@ def cmd_validate(args) -> int:
     scenario = config.load_scenario(path, overrides=args.set or ())
     # the whole vehicle: manifest, MJCF names, force, gear and gains data
     vehicle_check.check_scenario(scenario)
-    from mjroll import sim
+    from mjroll.runnable import check_runnable  # not mjroll.sim: no loop, no MuJoCo
 
-    sim.check_runnable(scenario)  # what run would refuse before simulating: pilot, gains
+    check_runnable(scenario)  # what run would refuse before simulating: pilot, gains
     if args.json:
         _print_json({"valid": True, "file": str(path), "name": scenario.name,
                      "procedure": scenario.procedure.kind})

@@ -75,12 +75,36 @@ def test_the_help_cases_cover_every_command():
     assert set(_commands()) == covered
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "validate's pilot check is mjroll.sim.check_runnable (sim imports the loop: numba, MuJoCo) "
-    "and main() imports mjroll.sim.NotAvailableError and mjroll.forces.AircraftDataError before "
-    "any command runs; both pieces belong to the error-handling and procedure work of issue 18"))
-@pytest.mark.parametrize("argv", [["validate", "paper_fig5"], ["scenarios"]])
+@pytest.mark.parametrize("argv", [["scenarios"], ["validate", "paper_fig5"]])
+def test_cheap_commands_import_no_mujoco(argv):
+    """validate's pilot check is :func:`mjroll.runnable.check_runnable`, not the simulation's."""
+    got, done = _probe(argv)
+    assert got["code"] == 0, done.stderr[-2000:]
+    assert not [m for m in got["heavy"] if m.split(".")[0] == "mujoco"], got["heavy"]
+
+
+@pytest.mark.parametrize("argv", [
+    ["scenarios"],
+    pytest.param(["validate", "paper_fig5"], marks=pytest.mark.xfail(strict=True, reason=(
+        "validate still imports numba: vehicle_check loads the force and gear data with "
+        "mjroll.forces.load_aircraft_data and mjroll.gear.load_gear_data, whose modules hold "
+        "the njit kernels (and forces imports rotor, aero, engine), and check_runnable builds "
+        "the paper pilot, whose module imports its compiled kernels (controllers.blocks, "
+        "paper_kernel); the loaders and parameter dataclasses must move to numba-free modules "
+        "and the pilot's kernels be imported when first flown"))),
+])
 def test_cheap_commands_import_neither_numba_nor_mujoco(argv):
     got, done = _probe(argv)
     assert got["code"] == 0, done.stderr[-2000:]
     assert got["heavy"] == [], f"mjroll {' '.join(argv)} imported {got['heavy']}"
+
+
+def test_check_runnable_knows_the_simulations_procedures():
+    """check_runnable reads the procedure kinds and which of them a pilot flies from the
+    scenario schema; run dispatches on mjroll.sim.PROCEDURES: the two must agree."""
+    from mjroll import sim
+    from mjroll.scenario_schema import PROCEDURE_KINDS, TAKEOFF_KINDS
+
+    assert set(sim.PROCEDURES) == set(PROCEDURE_KINDS)
+    assert {k for k, cls in sim.PROCEDURES.items() if issubclass(cls, sim.Takeoff)} == \
+        set(TAKEOFF_KINDS)
