@@ -39,7 +39,7 @@ def _as_category_a(scenario):
 
 def _as_continued(scenario):
     """The scenario as a continued takeoff with the failure at the CDP (what the lowest-CTO
-    optimum and the no-TOSS verdict of :class:`mjroll.sim.Takeoff` fly)."""
+    optimum and the no-TOSS verdict of :class:`mjroll.procedures.Takeoff` fly)."""
     proc = dataclasses.replace(scenario.procedure, kind="continued_takeoff")
     failure = dataclasses.replace(scenario.engine_failure, at="cdp", time=None, distance=None,
                                   height=None, airspeed=None)

@@ -161,7 +161,7 @@ globals().update({f"STATUS_{name.upper()}": k for k, name in enumerate(STATUSES)
 
 class RunState(NamedTuple):
     """Everything :func:`fly` reads and writes, by name: built once per run
-    (:meth:`mjroll.sim.Takeoff.fly_setup`) and passed to every call. numba takes it as one
+    (:meth:`mjroll.procedures.Takeoff.fly_setup`) and passed to every call. numba takes it as one
     argument; a snapshot copies the fields named in :data:`CARRIED`.
 
     The tuple fields are argument packs of the kernels the loop calls: ``mj`` is ``(qpos,

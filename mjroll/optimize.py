@@ -150,7 +150,7 @@ def _scenario(base, liftoff_speed, cdp_height):
             f"procedure.liftoff_speed_kt={float(liftoff_speed) / KT:.10g}",
             f"procedure.cdp_height_ft={float(cdp_height) / FT:.10g}",
         ])
-    if scenario.procedure.kind != "continued_takeoff":
+    if not issubclass(sim.procedure_class(scenario.procedure.kind), sim.ContinuedTakeoff):
         raise OptimizeError(f"{scenario.source}: procedure.kind = {scenario.procedure.kind!r}: "
                             f"the optimisation needs a continued_takeoff scenario")
     return scenario
@@ -170,7 +170,7 @@ def scenario_toss(base, liftoff_speed=45.0 * KT) -> float:
     -------
     float
         ``procedure.toss`` when the scenario sets it, else the one the simulation derives
-        from the trim (as :class:`mjroll.sim.Takeoff` does).
+        from the trim (as :class:`mjroll.procedures.Takeoff` does).
     """
     return speeds.scenario_toss(_scenario(base, liftoff_speed, 100.0 * FT))
 

@@ -1,6 +1,6 @@
 """The speeds of a takeoff scenario: TOSS, V_MIN and V_Y, without building a takeoff.
 
-A takeoff (:class:`mjroll.sim.Takeoff`), the chart (:func:`mjroll.chart.condition_speeds`),
+A takeoff (:class:`mjroll.procedures.Takeoff`), the chart (:func:`mjroll.chart.condition_speeds`),
 the optimisers (:func:`mjroll.optimize.scenario_toss`, :func:`mjroll.runway.scenario_toss`)
 and the figures all need the same three speeds of one weight and atmosphere; this module is
 the one place that says how they are found:
@@ -67,7 +67,7 @@ def derived_speeds(vehicle, environment, data=None) -> dict:
 
 def takeoff_speeds(procedure, environment, gross_mass: float, oei_torque_available: float,
                    derive: Callable[[], dict]) -> TakeoffSpeeds:
-    """The speeds a takeoff with this procedure flies (the law :class:`mjroll.sim.Takeoff`
+    """The speeds a takeoff with this procedure flies (the law :class:`mjroll.procedures.Takeoff`
     and :func:`scenario_speeds` share).
 
     Parameters

@@ -79,8 +79,7 @@ def cmd_run(args) -> int:
         _print_json(outputs.json_safe(summary))
     else:
         title = f"mjroll run: {scenario.name} ({scenario.source})"
-        if scenario.procedure.kind in ("continued_takeoff", "all_engines_takeoff",
-                                       "category_a_takeoff"):
+        if sim.procedure_class(scenario.procedure.kind).is_takeoff:
             rows = {k: summary[k] for k in TAKEOFF_KEYS if k in summary}
             print_table(rows, title=title)
             print(f"  (all {len(summary) - 1} figures in {summary_path})")

@@ -28,7 +28,7 @@ LAYERS = {
     # the aircraft in one state (trim, its speeds) and the logic read each step
     "flight": 6, "trim": 6, "speeds": 6, "phases": 6, "metrics": 6, "history": 6,
     # the takeoff: the loop and the simulation (and the forks of a simulation)
-    "loop": 7, "sim": 7, "forking": 7,
+    "loop": 7, "procedures": 7, "sim": 7, "forking": 7,
     # the analyses and reports: they only call the simulation
     "executor": 8, "sweep": 8, "figures": 8,
     "runway": 8, "runway_required": 8, "runway_cdp": 8, "optimize": 8, "optimize_report": 8,
