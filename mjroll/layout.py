@@ -425,51 +425,53 @@ WHEELS = ("left", "right", "tail")
 """Wheel names, in the order of every per-wheel array."""
 
 
-def _ch(name, column, factor, fmt, const=None):
-    return Field(name, 1, const, {"column": column, "factor": factor, "format": fmt})
+def _ch(name, column, factor, fmt, unit):
+    return Field(name, 1, None, {"column": column, "factor": factor, "format": fmt,
+                                 "unit": unit})
 
 
 HISTORY = Layout("history row", (
-    _ch("time", "time_s", 1.0, "{:.4f}"),
-    _ch("x", "distance_ft", units.FT, "{:.3f}"),
-    _ch("y", "lateral_offset_ft", units.FT, "{:.4f}"),
-    _ch("cg_height", "cg_height_ft", units.FT, "{:.4f}"),
-    _ch("ground_speed", "ground_speed_kt", units.KT, "{:.4f}"),
-    _ch("climb_rate", "climb_rate_fpm", units.FPM, "{:.2f}"),
-    _ch("roll", "roll_deg", units.DEG, "{:.4f}"),
-    _ch("pitch", "pitch_deg", units.DEG, "{:.4f}"),
-    _ch("yaw", "yaw_deg", units.DEG, "{:.4f}"),
-    _ch("roll_rate", "roll_rate_deg_s", units.DEG, "{:.4f}"),
-    _ch("pitch_rate", "pitch_rate_deg_s", units.DEG, "{:.4f}"),
-    _ch("yaw_rate", "yaw_rate_deg_s", units.DEG, "{:.4f}"),
-    *(_ch(f"wheel_height_{w}", f"wheel_height_{w}_ft", units.FT, "{:.4f}")
+    _ch("time", "time_s", 1.0, "{:.4f}", "s"),
+    _ch("x", "distance_ft", units.FT, "{:.3f}", "m"),
+    _ch("y", "lateral_offset_ft", units.FT, "{:.4f}", "m"),
+    _ch("cg_height", "cg_height_ft", units.FT, "{:.4f}", "m"),
+    _ch("ground_speed", "ground_speed_kt", units.KT, "{:.4f}", "m/s"),
+    _ch("climb_rate", "climb_rate_fpm", units.FPM, "{:.2f}", "m/s"),
+    _ch("roll", "roll_deg", units.DEG, "{:.4f}", "rad"),
+    _ch("pitch", "pitch_deg", units.DEG, "{:.4f}", "rad"),
+    _ch("yaw", "yaw_deg", units.DEG, "{:.4f}", "rad"),
+    _ch("roll_rate", "roll_rate_deg_s", units.DEG, "{:.4f}", "rad/s"),
+    _ch("pitch_rate", "pitch_rate_deg_s", units.DEG, "{:.4f}", "rad/s"),
+    _ch("yaw_rate", "yaw_rate_deg_s", units.DEG, "{:.4f}", "rad/s"),
+    *(_ch(f"wheel_height_{w}", f"wheel_height_{w}_ft", units.FT, "{:.4f}", "m")
       for w in WHEELS),
-    *(_ch(f"tire_load_{w}", f"tire_load_{w}_lbf", units.LBF, "{:.2f}")
+    *(_ch(f"tire_load_{w}", f"tire_load_{w}_lbf", units.LBF, "{:.2f}", "N")
       for w in WHEELS),
-    *(_ch(f"strut_stroke_{w}", f"strut_stroke_{w}_in", units.IN, "{:.4f}")
+    *(_ch(f"strut_stroke_{w}", f"strut_stroke_{w}_in", units.IN, "{:.4f}", "m")
       for w in WHEELS),
-    _ch("tow_force", "tow_force_lbf", units.LBF, "{:.2f}"),
+    _ch("tow_force", "tow_force_lbf", units.LBF, "{:.2f}", "N"),
     # flight channels (NaN when the rotors are not modelled: parked, tow); the first of them
     # is H_FLIGHT (mjroll.loop.record_flight writes from there on)
-    _ch("tas", "tas_kt", units.KT, "{:.4f}"),
-    _ch("collective", "collective_deg", units.DEG, "{:.4f}"),
-    _ch("longitudinal_cyclic", "longitudinal_cyclic_deg", units.DEG, "{:.4f}"),
-    _ch("lateral_cyclic", "lateral_cyclic_deg", units.DEG, "{:.4f}"),
-    _ch("pedal", "pedal_deg", units.DEG, "{:.4f}"),
-    _ch("torque", "torque_pct", 0.01, "{:.3f}"),
-    _ch("torque_available", "torque_available_pct", 0.01, "{:.3f}"),
-    _ch("main_rotor_thrust", "main_rotor_thrust_lbf", units.LBF, "{:.1f}"),
-    _ch("main_rotor_power", "main_rotor_power_shp", units.HP, "{:.1f}"),
-    _ch("tail_rotor_power", "tail_rotor_power_shp", units.HP, "{:.1f}"),
-    _ch("ground_effect_factor", "ground_effect_factor", 1.0, "{:.5f}"),
-    _ch("induced_velocity", "induced_velocity_ft_s", units.FT, "{:.4f}"),
-    _ch("download", "download_lbf", units.LBF, "{:.1f}"),
-    _ch("flapping_a1", "flapping_a1_deg", units.DEG, "{:.4f}"),
-    _ch("flapping_b1", "flapping_b1_deg", units.DEG, "{:.4f}"),
-    _ch("rotor_speed", "rotor_speed_pct", 0.01, "{:.3f}"),
+    _ch("tas", "tas_kt", units.KT, "{:.4f}", "m/s"),
+    _ch("collective", "collective_deg", units.DEG, "{:.4f}", "rad"),
+    _ch("longitudinal_cyclic", "longitudinal_cyclic_deg", units.DEG, "{:.4f}", "rad"),
+    _ch("lateral_cyclic", "lateral_cyclic_deg", units.DEG, "{:.4f}", "rad"),
+    _ch("pedal", "pedal_deg", units.DEG, "{:.4f}", "rad"),
+    _ch("torque", "torque_pct", 0.01, "{:.3f}", "1"),
+    _ch("torque_available", "torque_available_pct", 0.01, "{:.3f}", "1"),
+    _ch("main_rotor_thrust", "main_rotor_thrust_lbf", units.LBF, "{:.1f}", "N"),
+    _ch("main_rotor_power", "main_rotor_power_shp", units.HP, "{:.1f}", "W"),
+    _ch("tail_rotor_power", "tail_rotor_power_shp", units.HP, "{:.1f}", "W"),
+    _ch("ground_effect_factor", "ground_effect_factor", 1.0, "{:.5f}", "1"),
+    _ch("induced_velocity", "induced_velocity_ft_s", units.FT, "{:.4f}", "m/s"),
+    _ch("download", "download_lbf", units.LBF, "{:.1f}", "N"),
+    _ch("flapping_a1", "flapping_a1_deg", units.DEG, "{:.4f}", "rad"),
+    _ch("flapping_b1", "flapping_b1_deg", units.DEG, "{:.4f}", "rad"),
+    _ch("rotor_speed", "rotor_speed_pct", 0.01, "{:.3f}", "1"),
 ), prefix="H_", size_const="N_HISTORY")
 """The history row: one channel per field (SI), with its output column (unit suffix), the
-factor that divides the SI value for that column, and its format."""
+factor that divides the SI value for that column, its format, and its SI unit (``unit``:
+``"1"`` for a fraction, e.g. torque and rotor speed as fractions of 100 %)."""
 
 H_FLIGHT = HISTORY.offset("tas")
 """First flight channel of the history row."""

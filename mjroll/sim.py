@@ -46,6 +46,7 @@ from mjroll.vehicle import WHEELS, SimulationError, Vehicle
 # History channels (SI name, output column, factor that divides the SI value, format): the
 # fields of the declared history row (mjroll.layout.HISTORY), written by mjroll.history.
 from mjroll.history import HISTORY_CHANNELS, HISTORY_NAMES  # noqa: E402
+from mjroll.layout import HISTORY  # noqa: E402
 
 # Summary fields: (SI name, output key, factor dividing the SI value). Fields absent from a
 # run's summary are omitted; string/bool fields are written as they are.
@@ -163,7 +164,13 @@ SETTLED_SPEED = 1e-3
 """[m/s] largest velocity of any degree of freedom for the aircraft to count as settled."""
 
 
-@dataclass
+TRAJECTORY_UNITS = {**{f.name: f.meta["unit"] for f in HISTORY.fields},
+                    "phase": None, "qpos": "MuJoCo qpos (m, unit quaternion, rad)"}
+"""The SI unit of each column of :attr:`RunResult.trajectory` (from the declared history row,
+:data:`mjroll.layout.HISTORY`; ``"1"`` a fraction, None a label)."""
+
+
+@dataclass(frozen=True)
 class RunResult:
     """What a run produced, in SI units.
 
@@ -171,21 +178,31 @@ class RunResult:
     ----------
     scenario : Scenario
         The validated scenario that was run.
-    history : dict of str -> ndarray
+    outcome : str
+        ``success`` (``stopped`` for a rejected takeoff that stopped) or a named failure.
+    reason : str
+        Why the run ended, one line.
+    summary : dict
+        SI scalars, with the strings ``outcome`` and ``reason`` too.
+    trajectory : dict of str -> ndarray
         Equal-length arrays, one per entry of :data:`HISTORY_NAMES` (NaN where a channel
         does not apply), plus ``phase`` (array of str) and ``qpos`` ((n, nq) MuJoCo positions).
-    summary : dict
-        SI scalars and the strings ``outcome`` and ``reason``.
+        Also reached as ``history``.
+    units : dict of str -> str
+        The SI unit of each trajectory column (:data:`TRAJECTORY_UNITS`).
     """
 
     scenario: object
-    history: dict
+    outcome: str
+    reason: str
     summary: dict
-    phases: list = field(default_factory=list)
+    trajectory: dict
+    units: dict = field(default_factory=lambda: dict(TRAJECTORY_UNITS))
 
     @property
-    def outcome(self) -> str:
-        return self.summary["outcome"]
+    def history(self) -> dict:
+        """The trajectory (its name before :class:`RunResult` was typed)."""
+        return self.trajectory
 
 
 # --------------------------------------------------------------------------- recorder
@@ -196,7 +213,6 @@ class Recorder:
     compiled loop calls it inside; :meth:`record` calls the same functions' Python bodies."""
 
     def __init__(self, capacity: int, nq: int = 0):
-        from mjroll.layout import HISTORY
         from mjroll.types import PHASE_CODES
 
         self.buffer = HISTORY.full(np.nan, capacity)
@@ -538,7 +554,8 @@ class Simulation:
         )
         if self.forked_at is not None:
             summary["forked_at"] = self.forked_at
-        return RunResult(scenario=self.scenario, history=history, summary=summary)
+        return RunResult(scenario=self.scenario, outcome=outcome, reason=reason,
+                         summary=summary, trajectory=history)
 
     # ------------------------------------------------------------------ forks
     def snapshot(self) -> Snapshot:
