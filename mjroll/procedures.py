@@ -251,9 +251,8 @@ class Takeoff(Procedure):
     ``kind_code`` (the phase logic's integer code, :data:`mjroll.phases.KIND_CODES`),
     ``metrics_kind`` (which takeoff point :func:`~mjroll.metrics.takeoff_metrics` measures),
     ``needs_toss`` (without a finite TOSS the FAR 29 checks are not measured), ``time_key``
-    (the metric that is the summary's ``time``), :meth:`cdp_warnings`,
-    ``complete_outcomes`` (the outcomes besides ``success`` that keep the takeoff distances),
-    :meth:`cdp_warnings`, :meth:`no_toss_abort`, :attr:`rejected`, :meth:`unreached_reason`,
+    (the metric that is the summary's ``time``), ``complete_outcomes`` (the outcomes besides
+    ``success`` that keep the takeoff distances), :meth:`cdp_warnings`, :meth:`no_toss_abort`, :attr:`rejected`, :meth:`unreached_reason`,
     :meth:`flown_metrics`, :meth:`end_time` and :meth:`end_verdict`."""
 
     is_takeoff = True
