@@ -25,7 +25,7 @@ from pathlib import Path
 
 JIT_ENABLED = False
 
-KERNEL_FEEDS = ("layout.py", "units.py", "rotor_algebra.py")
+KERNEL_FEEDS = ("layout.py", "units.py", "rotor_algebra.py", "rotor_params.py")
 """Files without kernels of their own whose constants the kernels compile in."""
 
 

@@ -236,6 +236,56 @@ CONTROLS = Layout("controls", ("collective", "longitudinal", "lateral", "pedal",
                   prefix="K_", size_const="N_CONTROLS")
 """Controls array: blade pitch [rad] and the brake command [-]."""
 
+# The rotor kernel (mjroll.rotor): its parameter row (one per rotor; field names are those of
+# mjroll.rotor_params.RotorParams, the constants P_* the kernel indexes with) and its output
+# row (field names are those of mjroll.rotor_params.RotorResult, the constants OUT_*).
+ROTOR_PARAMS = Layout("rotor parameters", (
+    "radius",                 # R [m]
+    "chord",                  # c [m]
+    "n_blades",               # N_b [-]
+    "hinge_offset",           # e [m]
+    "twist",                  # linear twist, tip minus shaft-axis value [rad]
+    "lift_slope",             # a [1/rad]
+    "delta0", "delta2",       # profile drag delta0 + delta2 (6 C_T/(a sigma))^2 [-]
+    "tip_loss",               # B [-]
+    "root_cutout",            # [m]
+    "flap_inertia",           # I_b [kg m^2]
+    "flap_mass_moment",       # S_beta [kg m]
+    "blade_mass",             # M_b [kg]
+    "flap_spring",            # K_beta [N m/rad]
+    "flap_damper",            # C_beta [N m s/rad]
+    "delta3",                 # pitch-flap coupling angle [rad]
+    "omega_nominal",          # [rad/s]
+    Field("ground_effect_min_z_over_r", const="P_GE_MIN_Z_OVER_R"),  # [-]
+    Field("induced_power_factor", const="P_INDUCED_FACTOR"),         # kappa_0 [-]
+    Field("induced_power_factor_mu", const="P_INDUCED_FACTOR_MU"),   # kappa_mu [-]
+    Field("ground_effect_model", const="P_GE_MODEL"),  # the model's number (rotor_params.GE_*)
+), prefix="P_", size_const="P_SIZE")
+"""One rotor's parameters for the rotor kernel (:meth:`mjroll.rotor_params.RotorParams.to_array`)."""
+
+ROTOR_OUT = Layout("rotor outputs", (
+    "fx", "fy", "fz",         # force on the hub, shaft axes [N]
+    "mx", "my", "mz",         # moment about the hub centre, shaft axes [N m] (mz ~ -Q)
+    Field("torque", const="OUT_Q"),          # shaft torque, > 0 = power absorbed [N m]
+    "power",                  # Q Omega [W]
+    Field("thrust", const="OUT_T"),          # [N]
+    Field("h_force", const="OUT_H"),         # H-force, > 0 toward -x_s [N]
+    Field("y_force", const="OUT_Y"),         # Y-force, > 0 toward +y_s [N]
+    "a0",                     # coning [rad]
+    "a1",                     # longitudinal flapping, > 0 disc tilted toward -x_s [rad]
+    "b1",                     # lateral flapping, > 0 disc tilted toward -y_s [rad]
+    "lambda_i",               # induced inflow ratio, > 0 down through the disc [-]
+    Field("v_i", const="OUT_VI"),            # induced velocity [m/s]
+    "ct",                     # thrust coefficient [-]
+    "mu",                     # advance ratio in the hub plane [-]
+    "chi",                    # wake skew angle from the shaft axis [rad]
+    Field("k_g", const="OUT_KG"),            # ground-effect factor on v_i [-]
+    "n_iter",                 # inflow iterations used [-]
+    Field("lambda_total", const="OUT_LAMBDA"),  # lambda_c + lambda_i [-]
+    "lambda_ref",             # inflow y of the reference rotor out of ground effect [-]
+), prefix="OUT_", size_const="OUT_SIZE")
+"""The rotor kernel's output row (:class:`mjroll.rotor_params.RotorResult` names it)."""
+
 # The force model (mjroll.forces): state, controls, geometry, tail/fin parameters, outputs.
 FORCE_STATE = Layout("force-model state", (
     "u", "v", "w",            # CG velocity relative to the air, body axes [m/s]
@@ -477,7 +527,8 @@ H_FLIGHT = HISTORY.offset("tas")
 """First flight channel of the history row."""
 
 __all__ = ["Field", "Layout", "OBSERVATION", "COMMAND", "CONTROLS", "FORCE_STATE",
-           "FORCE_CONTROLS", "FORCE_GEOMETRY", "TAIL_FIN", "FORCE_OUT", "ENGINE_PARAMS",
+           "FORCE_CONTROLS", "FORCE_GEOMETRY", "TAIL_FIN", "FORCE_OUT", "ROTOR_PARAMS",
+           "ROTOR_OUT", "ENGINE_PARAMS",
            "ENGINE_STATE", "FLIGHT_PARAMS", "FLIGHT_STATE", "FLIGHT_INDEX", "PLAN",
            "EVENT_RECORD", "EVENT_NAMES", "PHASE_STATE", "LOOP_INTS", "LOOP_FLOATS",
            "CHECK_LIMITS", "CHECK_STATE", "STRUT_PARAMS", "GEAR_INDEX", "GEAR_GEOMETRY",

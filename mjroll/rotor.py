@@ -213,13 +213,14 @@ Talbot et al. NASA TM-84281 (1982); Prouty, *Helicopter Performance, Stability a
 """
 
 import math
-from collections import namedtuple
-from dataclasses import asdict, dataclass, fields
 
 import numpy as np
 
 from mjroll._jit import njit
-from mjroll.params import parameter
+from mjroll.layout import ROTOR_OUT, ROTOR_PARAMS
+from mjroll.rotor_params import (GE_CHEESEMAN_BENNETT, GE_HAYDEN, GE_NONE,  # noqa: F401
+                                 GROUND_EFFECT_MODELS, RotorParams, RotorResult, TailFinParams,
+                                 rotor_params_from_dict)
 from mjroll.rotor_algebra import _flap_matrix, _flap_rhs, _load_integrals, _thrust_integral
 
 __all__ = ["ALGEBRA_SHA256", "P_RADIUS", "P_CHORD", "P_N_BLADES", "P_HINGE_OFFSET", "P_TWIST",
@@ -230,7 +231,7 @@ __all__ = ["ALGEBRA_SHA256", "P_RADIUS", "P_CHORD", "P_N_BLADES", "P_HINGE_OFFSE
     "OUT_POWER", "OUT_T", "OUT_H", "OUT_Y", "OUT_A0", "OUT_A1", "OUT_B1", "OUT_LAMBDA_I", "OUT_VI",
     "OUT_CT", "OUT_MU", "OUT_CHI", "OUT_KG", "OUT_N_ITER", "OUT_LAMBDA", "OUT_LAMBDA_REF",
     "OUT_SIZE", "INFLOW_MAX_ITER", "INFLOW_TOL", "GE_NONE", "GE_CHEESEMAN_BENNETT", "GE_HAYDEN",
-    "GROUND_EFFECT_MODELS", "HAYDEN_A", "HAYDEN_B", "RotorParams", "RotorResult", "RotorResult",
+    "GROUND_EFFECT_MODELS", "HAYDEN_A", "HAYDEN_B", "RotorParams", "RotorResult",
     "ground_effect_deficit", "ground_effect_factor", "rotor_kernel", "rotor_eval", "rotor_loads",
     "tail_rotor_fin_correction", "TailFinParams", "rotor_params_from_dict"]
 
@@ -241,207 +242,18 @@ functions it calls from another module: ``tools/derive_rotor.py --write`` rewrit
 with the algebra, so that new algebra also changes this file and the kernels that call it
 are compiled again (``tests/unit/test_rotor_algebra.py`` checks that the two agree)."""
 
-# ---------------------------------------------------------------------------------------------
-# Parameter array layout
-# ---------------------------------------------------------------------------------------------
-P_RADIUS = 0
-P_CHORD = 1
-P_N_BLADES = 2
-P_HINGE_OFFSET = 3
-P_TWIST = 4
-P_LIFT_SLOPE = 5
-P_DELTA0 = 6
-P_DELTA2 = 7
-P_TIP_LOSS = 8
-P_ROOT_CUTOUT = 9
-P_FLAP_INERTIA = 10
-P_FLAP_MASS_MOMENT = 11
-P_BLADE_MASS = 12
-P_FLAP_SPRING = 13
-P_FLAP_DAMPER = 14
-P_DELTA3 = 15
-P_OMEGA_NOMINAL = 16
-P_GE_MIN_Z_OVER_R = 17
-P_INDUCED_FACTOR = 18
-P_INDUCED_FACTOR_MU = 19
-P_GE_MODEL = 20
-P_SIZE = 21
-
-# ---------------------------------------------------------------------------------------------
-# Output array layout
-# ---------------------------------------------------------------------------------------------
-OUT_FX = 0  # force on the hub, shaft x [N]
-OUT_FY = 1  # force on the hub, shaft y [N]
-OUT_FZ = 2  # force on the hub, shaft z [N]
-OUT_MX = 3  # moment on the hub about the hub centre, shaft x [N m]
-OUT_MY = 4  # [N m]
-OUT_MZ = 5  # ~ -Q (plus the blades' small inertial torque) [N m]
-OUT_Q = 6  # shaft torque, positive = power absorbed [N m]
-OUT_POWER = 7  # Q * Omega [W]
-OUT_T = 8  # thrust [N]
-OUT_H = 9  # H-force, positive toward -x_s [N]
-OUT_Y = 10  # Y-force, positive toward +y_s [N]
-OUT_A0 = 11  # coning [rad]
-OUT_A1 = 12  # longitudinal flapping, > 0 disc tilted toward -x_s [rad]
-OUT_B1 = 13  # lateral flapping, > 0 disc tilted toward -y_s [rad]
-OUT_LAMBDA_I = 14  # induced inflow ratio, positive down through the disc [-]
-OUT_VI = 15  # induced velocity [m/s]
-OUT_CT = 16  # thrust coefficient [-]
-OUT_MU = 17  # advance ratio in the hub plane [-]
-OUT_CHI = 18  # wake skew angle from the shaft axis, atan2(mu, lambda) [rad]
-OUT_KG = 19  # ground-effect factor on v_i [-]
-OUT_N_ITER = 20  # inflow iterations used [-]
-OUT_LAMBDA = 21  # total inflow ratio lambda_c + lambda_i [-]
-OUT_LAMBDA_REF = 22  # inflow y of the reference rotor out of ground effect [-]
-OUT_SIZE = 23
+# Packed rows, declared in mjroll.layout: the parameter row P_* (ROTOR_PARAMS, built by
+# RotorParams.to_array) and the output row OUT_* (ROTOR_OUT, named by RotorResult).
+globals().update(ROTOR_PARAMS.constants())
+globals().update(ROTOR_OUT.constants())
 
 INFLOW_MAX_ITER = 100
 INFLOW_TOL = 1e-13  # on lambda_i [-]
-# ground-effect models: the data-file name -> the number the kernel reads (P_GE_MODEL)
-GE_NONE = 0
-GE_CHEESEMAN_BENNETT = 1
-GE_HAYDEN = 2
-GROUND_EFFECT_MODELS = {"cheeseman_bennett_1955": GE_CHEESEMAN_BENNETT,
-                        "hayden_1976": GE_HAYDEN, "none": GE_NONE}
 HAYDEN_A = 0.9926  # [HAY76] P_i,IGE/P_i,OGE = 1/(A + B (2R/z)^2)
 HAYDEN_B = 0.03794
 _S_EPS2 = 1e-14  # regularises sqrt(mu^2 + lambda^2) at mu = lambda = 0 [-]
 _OMEGA_MIN = 1e-3  # below this rotor speed the rotor produces no loads [rad/s]
 
-
-@dataclass(frozen=True)
-class RotorParams:
-    """Rotor data for :func:`rotor_kernel`; build the flat array with :meth:`to_array`.
-
-    Every field is aircraft data from the data file (``main_rotor`` / ``tail_rotor`` of
-    ``assets/apache/forces.yaml``; key = field name + unit suffix): there are no defaults. Each field's
-    meaning and unit is in its declaration below. Notes on some of them:
-
-    - ``n_blades`` >= 3 for the in-plane inertial cancellation of the closed form to hold.
-    - ``twist``: linear, tip minus the shaft-axis extrapolated value (negative = washout).
-    - ``delta0``, ``delta2``: profile drag ``delta = delta0 + delta2 (6 C_T/(a sigma))^2``;
-      ``delta2 = 0`` is a constant profile drag.
-    - ``tip_loss`` B: lift is integrated to r = B R, drag to R.
-    - ``root_cutout``: loads start at max(root_cutout, hinge_offset).
-    - ``omega_nominal`` is informative (the drive and the trim start from it); the kernel takes
-      the rotor speed as an input.
-    - ``induced_power_factor`` kappa_0: in hover the blades see kappa times the momentum-theory
-      induced velocity (an empirical correction for the non-uniform inflow and tip losses of a
-      real rotor; Johnson, *Helicopter Theory*, gives ~1.15; 1 is ideal Glauert inflow).
-    - ``induced_power_factor_mu`` kappa_mu: ``kappa = kappa_0 + kappa_mu mu`` (hub-plane mu),
-      capped at 2 (the first-order term of the polynomial in mu of Johnson's NDARC energy
-      method; the non-uniform inflow of an edgewise rotor costs more than in hover).
-    - ``ground_effect_model``: one of :data:`GROUND_EFFECT_MODELS` (see the module docstring).
-    """
-
-    radius: float = parameter("_m", "rotor radius R [m]")
-    chord: float = parameter("_m", "constant blade chord c [m]")
-    n_blades: int = parameter("", "number of blades N_b [-]", kind="integer")
-    hinge_offset: float = parameter(
-        "_m", "flap-hinge offset from the shaft axis e [m] (0 for a teetering rotor)")
-    twist: float = parameter("_rad", "linear blade twist theta_tw, tip minus the shaft-axis value [rad]")
-    lift_slope: float = parameter("_per_rad", "2-D lift-curve slope a of the blade sections [1/rad]")
-    delta0: float = parameter("", "profile drag coefficient at zero lift delta_0 [-]")
-    delta2: float = parameter("", "profile drag growth with the blade loading delta_2 [-]")
-    tip_loss: float = parameter("", "tip-loss factor B [-], in (0.5, 1]")
-    root_cutout: float = parameter("_m", "aerodynamic root cut-out radius [m]")
-    flap_inertia: float = parameter("_kg_m2", "blade flap inertia about the hinge I_b [kg m^2]")
-    flap_mass_moment: float = parameter(
-        "_kg_m", "blade first mass moment about the hinge S_beta [kg m]")
-    blade_mass: float = parameter("_kg", "blade mass outboard of the hinge M_b [kg]")
-    flap_spring: float = parameter("_n_m_per_rad", "linear flap spring K_beta [N m/rad]")
-    flap_damper: float = parameter("_n_m_s_per_rad", "linear flap damper C_beta [N m s/rad]")
-    delta3: float = parameter(
-        "_rad", "pitch-flap coupling angle delta_3, theta_eff = theta - tan(delta3) beta [rad]")
-    omega_nominal: float = parameter("_rad_per_s", "nominal (100 %) rotor speed [rad/s]")
-    ground_effect_min_z_over_r: float = parameter(
-        "", "lower clamp on the hub height over R in the ground-effect factor [-], >= 0.25")
-    induced_power_factor: float = parameter(
-        "", "induced-power factor kappa_0 in hover [-], 1 to 1.5")
-    induced_power_factor_mu: float = parameter(
-        "", "growth of the induced-power factor with the advance ratio kappa_mu [-], 0 to 2")
-    ground_effect_model: str = parameter(
-        "", "ground-effect model", kind="choice", choices=tuple(GROUND_EFFECT_MODELS))
-
-    def __post_init__(self):
-        if not (self.radius > 0 and self.chord > 0 and self.n_blades >= 1):
-            raise ValueError("radius, chord must be > 0 and n_blades >= 1")
-        if not (0.0 <= self.hinge_offset < 0.5 * self.radius):
-            raise ValueError("hinge_offset must be in [0, R/2)")
-        if not (0.5 < self.tip_loss <= 1.0):
-            raise ValueError("tip_loss must be in (0.5, 1]")
-        if not (0.0 <= self.root_cutout < self.tip_loss * self.radius):
-            raise ValueError("root_cutout must be in [0, B R)")
-        if not (self.flap_inertia > 0):
-            raise ValueError("flap_inertia must be > 0")
-        if not (abs(self.delta3) < 1.4):
-            raise ValueError("|delta3| must be < 1.4 rad")
-        if not (1.0 <= self.induced_power_factor <= 1.5):
-            raise ValueError("induced_power_factor must be in [1, 1.5]")
-        if not (self.ground_effect_min_z_over_r >= 0.25):
-            raise ValueError("ground_effect_min_z_over_r must be >= 0.25")
-        if not (0.0 <= self.induced_power_factor_mu <= 2.0):
-            raise ValueError("induced_power_factor_mu must be in [0, 2]")
-        if self.ground_effect_model not in GROUND_EFFECT_MODELS:
-            raise ValueError(f"ground_effect_model {self.ground_effect_model!r}; allowed: "
-                             f"{', '.join(GROUND_EFFECT_MODELS)}")
-
-    @property
-    def solidity(self):
-        """sigma = N_b c / (pi R) [-]."""
-        return self.n_blades * self.chord / (math.pi * self.radius)
-
-    @property
-    def disc_area(self):
-        """pi R^2 [m^2]."""
-        return math.pi * self.radius**2
-
-    def lock_number(self, rho):
-        """gamma = rho a c R^4 / I_b [-] at density rho [kg/m^3]."""
-        return rho * self.lift_slope * self.chord * self.radius**4 / self.flap_inertia
-
-    def to_array(self):
-        """Flat float64 array in the P_* layout."""
-        arr = np.zeros(P_SIZE, dtype=np.float64)
-        arr[P_RADIUS] = self.radius
-        arr[P_CHORD] = self.chord
-        arr[P_N_BLADES] = self.n_blades
-        arr[P_HINGE_OFFSET] = self.hinge_offset
-        arr[P_TWIST] = self.twist
-        arr[P_LIFT_SLOPE] = self.lift_slope
-        arr[P_DELTA0] = self.delta0
-        arr[P_DELTA2] = self.delta2
-        arr[P_TIP_LOSS] = self.tip_loss
-        arr[P_ROOT_CUTOUT] = self.root_cutout
-        arr[P_FLAP_INERTIA] = self.flap_inertia
-        arr[P_FLAP_MASS_MOMENT] = self.flap_mass_moment
-        arr[P_BLADE_MASS] = self.blade_mass
-        arr[P_FLAP_SPRING] = self.flap_spring
-        arr[P_FLAP_DAMPER] = self.flap_damper
-        arr[P_DELTA3] = self.delta3
-        arr[P_OMEGA_NOMINAL] = self.omega_nominal
-        arr[P_GE_MIN_Z_OVER_R] = self.ground_effect_min_z_over_r
-        arr[P_INDUCED_FACTOR] = self.induced_power_factor
-        arr[P_INDUCED_FACTOR_MU] = self.induced_power_factor_mu
-        arr[P_GE_MODEL] = GROUND_EFFECT_MODELS[self.ground_effect_model]
-        return arr
-
-    def replace(self, **changes):
-        """A copy with some fields changed."""
-        d = asdict(self)
-        d.update(changes)
-        return RotorParams(**d)
-
-
-RotorResult = namedtuple(
-    "RotorResult",
-    [
-        "fx", "fy", "fz", "mx", "my", "mz", "torque", "power", "thrust", "h_force", "y_force",
-        "a0", "a1", "b1", "lambda_i", "v_i", "ct", "mu", "chi", "k_g", "n_iter", "lambda_total",
-        "lambda_ref",
-    ],
-)
-RotorResult.__doc__ = """Named view of the kernel output (SI; see the OUT_* constants)."""
 
 
 # ---------------------------------------------------------------------------------------------
@@ -931,38 +743,3 @@ def tail_rotor_fin_correction(thrust, power, v_i, v_inplane, fin_area, disc_area
         t_factor = 0.0
     p_factor = 1.0 + k_power * ratio * fade
     return thrust * t_factor, power * p_factor, kw * fade
-
-
-@dataclass(frozen=True)
-class TailFinParams:
-    """Tail-rotor / fin interaction data for :func:`tail_rotor_fin_correction` (the data
-    file's ``tail_rotor_fin_interaction``; no defaults, as for :class:`RotorParams`)."""
-
-    configuration: str = parameter(
-        "", "which side of the fin the tail rotor is on: pusher (the fin on the inflow side) or "
-        "tractor (the fin in the wake)", kind="choice", choices=("pusher", "tractor"))
-    fin_area_blocked: float = parameter(
-        "_m2", "vertical-fin area behind the tail-rotor disc S_fin [m^2]")
-    k_block_pusher: float = parameter("", "thrust blockage coefficient, pusher [-]")
-    k_block_tractor: float = parameter("", "thrust blockage coefficient, tractor [-]")
-    k_power: float = parameter("", "power increment coefficient of the blockage [-]")
-    k_wake_pusher: float = parameter("", "flow velocity at the fin over v_i, pusher [-]")
-    k_wake_tractor: float = parameter("", "flow velocity at the fin over v_i, tractor [-]")
-
-    def __post_init__(self):
-        if not self.fin_area_blocked >= 0.0:
-            raise ValueError("fin_area_blocked must be >= 0")
-
-    @property
-    def pusher(self) -> bool:
-        """True when the fin is on the inflow side of the tail rotor."""
-        return self.configuration == "pusher"
-
-
-def rotor_params_from_dict(d):
-    """Build :class:`RotorParams` from a mapping with the dataclass field names (SI)."""
-    names = {f.name for f in fields(RotorParams)}
-    unknown = set(d) - names
-    if unknown:
-        raise ValueError(f"unknown rotor parameter(s): {sorted(unknown)}")
-    return RotorParams(**d)
