@@ -126,6 +126,7 @@ import math
 import numpy as np
 
 from mjroll._jit import njit, py_func
+from mjroll.layout import Layout
 
 __all__ = [
     "BiodynamicFilter",
@@ -143,19 +144,23 @@ __all__ = [
 ]
 
 # ------------------------------------------------------------------ packed layouts
-(P_KP, P_KI, P_KD, P_OMIN, P_OMAX, P_ILO, P_IHI, P_A, P_B, P_DT, P_INVDT, P_GS, P_I, P_Z,
- P_OUT, P_SAT) = range(16)
+PID_LAYOUT = Layout("PID block", (
+    "kp", "ki", "kd", "omin", "omax", "ilo", "ihi", "a", "b", "dt", "invdt", "gs",
+    "i", "z", "out", "sat",
+), prefix="P_", size_const="PID_SIZE")
 """PID: gains, output limits, integrator limits, derivative filter ``a``/``b``, dt, 1/dt,
 gain scale; then the state: integrator, derivative-filter state, output, saturated (0/1)."""
-PID_SIZE = 16
-(F_N, F_IDX, F_X1, F_X2, F_OUT, F_A11, F_A12, F_A21, F_A22, F_B1, F_B2, F_C1, F_C2, F_D, F_XS1,
- F_XS2) = range(16)
+FILTER_LAYOUT = Layout("biodynamic filter head", (
+    "n", "idx", "x1", "x2", "out", "a11", "a12", "a21", "a22", "b1", "b2", "c1", "c2", "d",
+    "xs1", "xs2",
+), prefix="F_", size_const="FILTER_HEAD")
 """Biodynamic filter: delay samples n, ring index, states, output, ZOH coefficients, steady
 state; the ``n`` samples of the delay line follow the head (``FILTER_HEAD + n`` entries)."""
-FILTER_HEAD = 16
-L_OUT, L_A, L_B = range(3)
+LOWPASS_LAYOUT = Layout("low-pass", ("out", "a", "b"), prefix="L_", size_const="LOWPASS_SIZE")
 """Low-pass: output, ``a = exp(-dt/T)``, ``b = 1 - a``."""
-LOWPASS_SIZE = 3
+globals().update(PID_LAYOUT.constants())
+globals().update(FILTER_LAYOUT.constants())
+globals().update(LOWPASS_LAYOUT.constants())
 
 
 # ------------------------------------------------------------------ the laws (kernels)

@@ -22,8 +22,12 @@ PIDs, the four biodynamic filters), whose kernels (``pid_step``, ``filter_step``
 blocks' laws. :func:`build` designs the blocks from the gains (:mod:`controllers.blocks`, once)
 and packs both arrays.
 
-Layer: a pilot plug-in; it imports :mod:`mjroll.types`, :mod:`mjroll.units` and
-:mod:`mjroll._jit` only (and its own blocks).
+Its packed arrays are declared once, here, with :class:`mjroll.layout.Layout` (:data:`GAINS`,
+:data:`STATE`; the blocks' own rows in :mod:`controllers.blocks`): the ``G_*``/``S_*``/``B_*``
+constants the kernels index with are derived from the declarations.
+
+Layer: a pilot plug-in; it imports :mod:`mjroll.types`, :mod:`mjroll.units`,
+:mod:`mjroll.layout` and :mod:`mjroll._jit` only (and its own blocks).
 """
 
 from __future__ import annotations
@@ -42,6 +46,8 @@ from mjroll.types import (
 )
 from mjroll.units import G0
 
+from mjroll.layout import Field, Layout
+
 from .blocks import (
     F_N, FILTER_HEAD, LOWPASS_SIZE, P_GS, P_OMAX, P_OMIN, P_OUT, PID, PID_SIZE, BiodynamicFilter,
     LowPass, clamp, filter_reset, filter_step, lowpass_reset, lowpass_step, pid_reset,
@@ -49,64 +55,84 @@ from .blocks import (
 )
 
 # ------------------------------------------------------------------ parameters (gains)
-(G_GAIN_RISE, G_GAIN_FALL,
- G_CO_MIN, G_CO_MAX, G_CO_RATE, G_CO_NR_REF, G_CO_NR_GAIN, G_CO_WOW_MIN, G_CO_WOW_GAIN,
- G_LO_CLIMB_ACCEL, G_LO_SPEED_JERK, G_LO_OEI_ACCEL, G_LO_VY_ACCEL, G_LO_GROUND_TILT,
- G_LO_PITCH_RATE_LIMIT, G_LO_PITCH_MIN, G_LO_PITCH_MAX, G_LO_ROD_LIMIT, G_LO_ROD_GAIN,
- G_LO_PITCH_TC, G_LO_MIN, G_LO_MAX,
- G_LA_DRIFT_KD, G_LA_ROLL_LIMIT, G_LA_GROUND_OFFSET_KP, G_LA_GROUND_DRIFT_KD, G_LA_MIN,
- G_LA_MAX, G_LA_COUPLING,
- G_DI_OFFSET_KP, G_DI_MIN, G_DI_MAX, G_DI_COUPLING,
- G_RJ_FLAT, G_RJ_BRAKE_AFTER, G_RJ_DECEL, G_RJ_MAX_PITCH, G_RJ_MAX_SINK, G_RJ_TD_SINK,
- G_RJ_FLARE_TC, G_RJ_CLIMB_GAIN, G_RJ_CUSHION,
- G_DT, G_GAIN_SCALE, G_TRIM_BLEND, G_LO_GROUND_TILT_GAIN, G_LO_GROUND_TILT_MAX) = range(47)
-N_PARAMS = 47
+def _gain(name, section, key):
+    """A gain read from the gains file's ``section.key``."""
+    return Field(name, meta={"key": (section, key)})
 
-_PARAM_KEYS = (
-    (G_GAIN_RISE, "schedule", "gain_rise"), (G_GAIN_FALL, "schedule", "gain_fall"),
-    (G_CO_MIN, "collective", "min"), (G_CO_MAX, "collective", "max"),
-    (G_CO_RATE, "collective", "rate_limit"), (G_CO_NR_REF, "collective", "rotor_speed_ref"),
-    (G_CO_NR_GAIN, "collective", "rotor_speed_gain"),
-    (G_CO_WOW_MIN, "collective", "weight_on_wheels_min"),
-    (G_CO_WOW_GAIN, "collective", "weight_on_wheels_gain"),
-    (G_LO_CLIMB_ACCEL, "longitudinal", "climb_accel"),
-    (G_LO_SPEED_JERK, "longitudinal", "speed_jerk"),
-    (G_LO_OEI_ACCEL, "longitudinal", "oei_accel"), (G_LO_VY_ACCEL, "longitudinal", "vy_accel"),
-    (G_LO_GROUND_TILT, "longitudinal", "ground_disc_tilt"),
-    (G_LO_PITCH_RATE_LIMIT, "longitudinal", "pitch_rate_limit"),
-    (G_LO_PITCH_MIN, "longitudinal", "pitch_min"), (G_LO_PITCH_MAX, "longitudinal", "pitch_max"),
-    (G_LO_ROD_LIMIT, "longitudinal", "rod_limit"), (G_LO_ROD_GAIN, "longitudinal", "rod_gain"),
-    (G_LO_PITCH_TC, "longitudinal", "pitch_time_constant"),
-    (G_LO_MIN, "longitudinal", "min"), (G_LO_MAX, "longitudinal", "max"),
-    (G_LA_DRIFT_KD, "lateral", "drift_kd"), (G_LA_ROLL_LIMIT, "lateral", "roll_limit"),
-    (G_LA_GROUND_OFFSET_KP, "lateral", "ground_offset_kp"),
-    (G_LA_GROUND_DRIFT_KD, "lateral", "ground_drift_kd"),
-    (G_LA_MIN, "lateral", "min"), (G_LA_MAX, "lateral", "max"),
-    (G_LA_COUPLING, "lateral", "collective_coupling"),
-    (G_DI_OFFSET_KP, "directional", "offset_kp"), (G_DI_MIN, "directional", "min"),
-    (G_DI_MAX, "directional", "max"), (G_DI_COUPLING, "directional", "collective_coupling"),
-    (G_RJ_FLAT, "reject", "flat_collective"),
-    (G_RJ_BRAKE_AFTER, "reject", "brake_after_collective"), (G_RJ_DECEL, "reject", "decel"),
-    (G_RJ_MAX_PITCH, "reject", "max_pitch"), (G_RJ_MAX_SINK, "reject", "max_sink_rate"),
-    (G_RJ_TD_SINK, "reject", "touchdown_sink_rate"),
-    (G_RJ_FLARE_TC, "reject", "flare_time_constant"), (G_RJ_CLIMB_GAIN, "reject", "climb_gain"),
-    (G_RJ_CUSHION, "reject", "cushion_height"),
-    (G_LO_GROUND_TILT_GAIN, "longitudinal", "ground_tilt_thrust_gain"),
-    (G_LO_GROUND_TILT_MAX, "longitudinal", "ground_disc_tilt_max"),
-)
+
+GAINS = Layout("paper-pilot gains", (
+    _gain("gain_rise", "schedule", "gain_rise"),
+    _gain("gain_fall", "schedule", "gain_fall"),
+    _gain("co_min", "collective", "min"),
+    _gain("co_max", "collective", "max"),
+    _gain("co_rate", "collective", "rate_limit"),
+    _gain("co_nr_ref", "collective", "rotor_speed_ref"),
+    _gain("co_nr_gain", "collective", "rotor_speed_gain"),
+    _gain("co_wow_min", "collective", "weight_on_wheels_min"),
+    _gain("co_wow_gain", "collective", "weight_on_wheels_gain"),
+    _gain("lo_climb_accel", "longitudinal", "climb_accel"),
+    _gain("lo_speed_jerk", "longitudinal", "speed_jerk"),
+    _gain("lo_oei_accel", "longitudinal", "oei_accel"),
+    _gain("lo_vy_accel", "longitudinal", "vy_accel"),
+    _gain("lo_ground_tilt", "longitudinal", "ground_disc_tilt"),
+    _gain("lo_pitch_rate_limit", "longitudinal", "pitch_rate_limit"),
+    _gain("lo_pitch_min", "longitudinal", "pitch_min"),
+    _gain("lo_pitch_max", "longitudinal", "pitch_max"),
+    _gain("lo_rod_limit", "longitudinal", "rod_limit"),
+    _gain("lo_rod_gain", "longitudinal", "rod_gain"),
+    _gain("lo_pitch_tc", "longitudinal", "pitch_time_constant"),
+    _gain("lo_min", "longitudinal", "min"),
+    _gain("lo_max", "longitudinal", "max"),
+    _gain("la_drift_kd", "lateral", "drift_kd"),
+    _gain("la_roll_limit", "lateral", "roll_limit"),
+    _gain("la_ground_offset_kp", "lateral", "ground_offset_kp"),
+    _gain("la_ground_drift_kd", "lateral", "ground_drift_kd"),
+    _gain("la_min", "lateral", "min"),
+    _gain("la_max", "lateral", "max"),
+    _gain("la_coupling", "lateral", "collective_coupling"),
+    _gain("di_offset_kp", "directional", "offset_kp"),
+    _gain("di_min", "directional", "min"),
+    _gain("di_max", "directional", "max"),
+    _gain("di_coupling", "directional", "collective_coupling"),
+    _gain("rj_flat", "reject", "flat_collective"),
+    _gain("rj_brake_after", "reject", "brake_after_collective"),
+    _gain("rj_decel", "reject", "decel"),
+    _gain("rj_max_pitch", "reject", "max_pitch"),
+    _gain("rj_max_sink", "reject", "max_sink_rate"),
+    _gain("rj_td_sink", "reject", "touchdown_sink_rate"),
+    _gain("rj_flare_tc", "reject", "flare_time_constant"),
+    _gain("rj_climb_gain", "reject", "climb_gain"),
+    _gain("rj_cushion", "reject", "cushion_height"),
+    Field("dt"),  # the pilot's time step [s] (the simulation's)
+    Field("gain_scale"),  # the global multiplier on every PID gain (the paper's Table 1)
+    Field("trim_blend"),  # min(1, dt / longitudinal.trim_time_constant)
+    _gain("lo_ground_tilt_gain", "longitudinal", "ground_tilt_thrust_gain"),
+    _gain("lo_ground_tilt_max", "longitudinal", "ground_disc_tilt_max"),
+), prefix="G_", size_const="N_PARAMS")
+"""The pilot's parameter array ``params``: the gains file's values (each field's ``meta["key"]``
+is its ``(section, key)`` there) and three derived from the run (no key)."""
+globals().update(GAINS.constants())
+
+_PARAM_KEYS = tuple((GAINS.offset(f.name), *f.meta["key"]) for f in GAINS.fields
+                    if "key" in f.meta)
 
 # ------------------------------------------------------------------ state
-(S_AIRBORNE, S_LANDED, S_K, S_PITCH_TRIM, S_PITCH_CMD, S_SPEED_REF, S_ACCEL_REF,
- S_PITCH_GROUND, S_COLLECTIVE0, S_PEDAL_BIAS, S_LATERAL_BIAS) = range(11)
-S_ACCEL = 11
-"""The acceleration low-pass (:class:`controllers.blocks.LowPass`, LOWPASS_SIZE entries)."""
-# the PIDs (controllers.blocks.PID), PID_SIZE entries each from these bases
 PID_NAMES = ("collective", "speed", "ground", "pitch", "roll", "offset", "heading")
-_PID0 = S_ACCEL + LOWPASS_SIZE
-B_COLLECTIVE, B_SPEED, B_GROUND, B_PITCH, B_ROLL, B_OFFSET, B_HEADING = (
-    _PID0 + PID_SIZE * k for k in range(7))
-# the four biodynamic filters (controllers.blocks.BiodynamicFilter), FILTER_HEAD + n entries
-FILTER0 = _PID0 + PID_SIZE * 7
+N_PIDS = len(PID_NAMES)
+STATE = Layout("paper-pilot state", (
+    "airborne", "landed",     # flags (0/1)
+    "k",                      # the gain scale in force (NaN before the first step)
+    "pitch_trim", "pitch_cmd", "speed_ref", "accel_ref", "pitch_ground", "collective0",
+    "pedal_bias", "lateral_bias",
+    Field("accel", LOWPASS_SIZE),   # the acceleration low-pass (controllers.blocks.LowPass)
+    # the PIDs (controllers.blocks.PID), in the order of PID_NAMES
+    *(Field(f"pid_{n}", PID_SIZE, const=f"B_{n.upper()}") for n in PID_NAMES),
+), prefix="S_", size_const="FILTER0")
+"""The pilot's state array up to its four biodynamic filters
+(:class:`controllers.blocks.BiodynamicFilter`, ``FILTER_HEAD + n`` entries each), which follow
+from ``FILTER0``."""
+globals().update(STATE.constants())
+_PID0 = STATE.offset("pid_collective")
 
 
 @njit
@@ -133,7 +159,7 @@ def _scale(g, s, cmd):
     k = g[G_GAIN_SCALE] * (1.0 + (k_end - 1.0) * cmd[C_SCHEDULE])
     if k != s[S_K]:   # NaN (no scale yet) is never equal
         s[S_K] = k
-        for j in range(7):
+        for j in range(N_PIDS):
             s[_PID0 + PID_SIZE * j + P_GS] = k
 
 
