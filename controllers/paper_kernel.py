@@ -372,7 +372,7 @@ def callbacks():
 
 # ------------------------------------------------------------------ packing
 def design(gains, dt):
-    """The paper pilot's blocks from its gains (:func:`controllers.paper_pilot.load_gains`):
+    """The paper pilot's blocks from its gains (:func:`controllers.gains.load_gains`):
     ``(pids, filters, accel)``: the seven PIDs in the order of :data:`PID_NAMES`, the four
     biodynamic filters (collective, longitudinal, lateral, pedal) and the acceleration
     low-pass."""

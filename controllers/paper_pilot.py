@@ -45,23 +45,18 @@ should.
 
 from __future__ import annotations
 
-import functools
-import math
-from pathlib import Path
-
 import numpy as np
 
-from mjroll.config import ScenarioError, read_yaml_file, show_value
 from mjroll._jit import py_func
 from mjroll.types import (
     C_PHASE, CMD_FIELDS, N_CMD, N_CONTROLS, N_OBS, OBS_FIELDS, PHASE_CODES, Command, Controls,
     Observation, PilotKernel, controls_from_array, controls_to_array,
 )
-from mjroll.units import DEG, FPM, FT
-
 from . import paper_kernel
 
-from .gains import GAIN_KEYS, PilotGainsError, load_gains  # noqa: E402,F401 (moved here)
+from .gains import load_gains
+
+__all__ = ["PaperPilot"]
 
 
 _RESET, _STEP = py_func(paper_kernel.paper_reset), py_func(paper_kernel.paper_step)
@@ -84,7 +79,7 @@ class PaperPilot:
     gain_scale : float
         Global multiplier on every PID gain (the paper's Table 1: 0.9, 1.0, 1.1).
     gains_file : path
-        Gains YAML (every key of :data:`GAIN_KEYS`): the vehicle's
+        Gains YAML (every key of :data:`controllers.gains.GAIN_KEYS`): the vehicle's
         (``assets/<vehicle>/paper_pilot.yaml``) or the scenario's ``pilot.gains_file``.
 
     Attributes

@@ -23,6 +23,9 @@ import hashlib
 import os
 from pathlib import Path
 
+__all__ = ["JIT_ENABLED", "KERNEL_FEEDS", "kernel_sources", "kernel_source_hash", "njit",
+           "cfunc", "py_func"]
+
 JIT_ENABLED = False
 
 KERNEL_FEEDS = ("layout.py", "units.py", "rotor_algebra.py", "rotor_params.py")

@@ -51,6 +51,8 @@ from mjroll.types import (
 )
 from mjroll.vehicle import Vehicle, wheel_height
 
+__all__ = ["flight_forces", "flight_observe", "wind_vector", "Flight"]
+
 # Packed arrays of the flight kernels (shared with the compiled loop, mjroll.loop), declared in
 # mjroll.layout: fp[FP_*] the constants of the drive, the pilot's view and the wind
 # (FLIGHT_PARAMS); fs[FS_*] the rotor speed [-], its lowest value [-], the last ground speed

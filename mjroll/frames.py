@@ -25,6 +25,9 @@ import numpy as np
 
 from mjroll._jit import njit, py_func
 
+__all__ = ["quat_to_matrix", "rotation_entries", "euler_from_rotation", "euler_angles",
+           "euler_from_quat", "quat_from_euler", "world_to_body", "body_to_world", "aero_rates"]
+
 
 def quat_to_matrix(q) -> np.ndarray:
     """Rotation matrix R (body -> world) of a unit quaternion (w, x, y, z) [-]."""

@@ -32,6 +32,9 @@ from dataclasses import Field, field
 
 from mjroll.suffixes import factor as _factor
 
+__all__ = ["KINDS", "UNIT_SUFFIXES", "POSITIVE", "NON_NEGATIVE", "ANY_SIGN", "SIGN", "sign_ok",
+           "parameter"]
+
 KINDS = ("number", "integer", "bool", "choice")
 
 # SI unit suffix of a key -> every suffix the data file may use for that quantity, with the

@@ -55,6 +55,12 @@ from dataclasses import dataclass, fields
 from mjroll import units
 from mjroll.types import Command, Observation
 
+__all__ = ["GROUND_ROLL", "AEO_CLIMB", "OEI", "REJECT", "PHASES", "EVENTS", "STOPPED_SPEED",
+           "STOP_HOLD", "Event", "TakeoffPlan", "KIND_CODES", "KIND_CONTINUED",
+           "KIND_ALL_ENGINES", "KIND_CATEGORY_A", "FAILURE_CODES", "DECISIONS", "has_event",
+           "event_value", "record_event", "set_phase", "phases_start", "phases_update",
+           "phases_finished", "plan_array", "events_from_state", "TakeoffPhases"]
+
 GROUND_ROLL = "ground_roll"
 AEO_CLIMB = "aeo_climb"
 OEI = "oei"

@@ -41,6 +41,10 @@ import re
 
 from mjroll.errors import InputDataError
 
+__all__ = ["ENTRY_POINT_GROUP", "ALLOW_CODE_ENV", "BUILTIN_PILOTS", "NAME_RE", "CODE_PATH_RE",
+           "REQUIRED_METHODS", "REQUIRED_KWARGS", "PilotError", "code_allowed", "allow_code",
+           "registered_pilots", "check_pilot_class", "resolve_pilot"]
+
 ENTRY_POINT_GROUP = "mjroll.pilots"
 ALLOW_CODE_ENV = "MJROLL_ALLOW_PILOT_CODE"
 

@@ -19,6 +19,8 @@ from mjroll.scenario_schema import (
     Scenario, _spec,
 )
 
+__all__ = ["scenario_to_dict", "reference_markdown"]
+
 # --------------------------------------------------------------------------------------------
 # Back to a (suffixed) mapping
 # --------------------------------------------------------------------------------------------

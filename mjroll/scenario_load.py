@@ -26,6 +26,11 @@ from mjroll.scenario_schema import (
     _one_line, _show, _spec,
 )
 
+__all__ = ["scenario_from_dict", "LIFTOFF_HEIGHT", "MIN_LIFTOFF_GROUND_SPEED_KT",
+           "MAX_CROSS_OR_TAILWIND_KT", "MAX_FILE_BYTES", "YamlTooLargeError", "read_text_file",
+           "read_yaml_file", "show_value", "load_scenario", "load_scenario_text",
+           "apply_overrides", "list_builtin_scenarios", "builtin_scenario_path"]
+
 # --------------------------------------------------------------------------------------------
 # Validation
 # --------------------------------------------------------------------------------------------

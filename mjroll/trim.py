@@ -46,6 +46,9 @@ from mjroll.forces import (
 from mjroll.frames import quat_from_euler, quat_to_matrix
 from mjroll.layout import FORCE_OUT, TRIM_RESIDUAL, TRIM_UNKNOWNS
 
+__all__ = ["OGE_HEIGHT", "TRIM_TOLERANCE", "TrimResult", "Trimmer", "TrimFailure",
+           "cached_derived_speeds"]
+
 globals().update(TRIM_UNKNOWNS.constants())   # x[X_*]: the unknowns, mjroll.layout
 globals().update(TRIM_RESIDUAL.constants())   # r[R_*]: the residual
 

@@ -16,6 +16,11 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 from typing import Protocol
 
+__all__ = ["Observation", "Command", "Controls", "PilotKernel", "Pilot", "OBS_FIELDS",
+           "CMD_FIELDS", "CONTROL_FIELDS", "PHASE_CODES", "PH_GROUND_ROLL", "PH_AEO_CLIMB",
+           "PH_OEI", "PH_REJECT", "obs_to_dataclass", "command_to_dataclass",
+           "controls_to_array", "controls_from_array"]
+
 
 @dataclass(slots=True)
 class Observation:

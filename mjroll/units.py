@@ -5,6 +5,9 @@ SI is used everywhere inside mjroll; these constants are used only at the edges 
 reports), always next to a name carrying the unit suffix.
 """
 
+__all__ = ["FT", "IN", "KT", "FPM", "LB", "G0", "LBF", "SLUG", "SLUG_FT2", "HP", "DEG", "RPM",
+           "ZERO_CELSIUS"]
+
 FT = 0.3048                      # [m / ft]
 IN = 0.0254                      # [m / in]
 KT = 1852.0 / 3600.0             # [m/s / kt]

@@ -195,7 +195,8 @@ def test_the_graph_sees_function_level_and_relative_imports(tmp_path):
 def test_controllers_import_only_config_and_types():
     """The pilots (shipped as mjroll.controllers) import only config, types and units of
     mjroll, as a plug-in should, plus their own package (and the JIT helpers, _jit, for a
-    compiled kernel, and the input layer, errors/yamlio/suffixes, for their gains files)."""
+    compiled kernel, the layout declarations, layout, for its packed arrays, and the input
+    layer, errors/yamlio/suffixes, for their gains files)."""
     package = PACKAGE / "controllers"
     assert package.is_dir(), "mjroll.controllers is missing"
     for path in package.glob("*.py"):
@@ -203,7 +204,7 @@ def test_controllers_import_only_config_and_types():
             if name.startswith("mjroll") and not name.startswith("mjroll.controllers"):
                 module = ".".join(name.split(".")[:2])  # mjroll.types.Command: mjroll.types
                 assert module in ("mjroll", "mjroll.config", "mjroll.types", "mjroll.units",
-                                "mjroll._jit", "mjroll.errors", "mjroll.yamlio",
+                                "mjroll._jit", "mjroll.layout", "mjroll.errors", "mjroll.yamlio",
                                   "mjroll.suffixes"), (path.name, name)
 
 
