@@ -209,16 +209,44 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     )
 
 
-def vehicle_spec(name: str) -> VehicleSpec:
-    """The bundled vehicle ``name``; :class:`VehicleError` listing the available ones if none."""
+def manifest_path(name: str) -> Path:
+    """The manifest of the vehicle ``name`` (the first of :func:`assets_dirs` that has it);
+    :class:`VehicleError` listing the available ones if none."""
     text = str(name)
     if NAME_RE.match(text):
         for base in assets_dirs():
             manifest = base / text / MANIFEST
             if manifest.is_file():
-                return _load(manifest.resolve(), manifest.stat().st_mtime)
+                return manifest.resolve()
     available = available_vehicles()
     close = difflib.get_close_matches(text, available, n=1)
     hint = f"did you mean '{close[0]}'? " if close else ""
     raise VehicleError(f"no bundled vehicle {text!r}; {hint}available: "
                        + (", ".join(available) or "none"))
+
+
+def vehicle_spec(name: str) -> VehicleSpec:
+    """The bundled vehicle ``name``; :class:`VehicleError` listing the available ones if none."""
+    manifest = manifest_path(name)
+    return _load(manifest, manifest.stat().st_mtime)
+
+
+def declared_path(name: str, key: str) -> Path:
+    """The file that the manifest of vehicle ``name`` names under ``key`` (``mjcf``,
+    ``scene``, ...), resolved against the vehicle's folder, whether or not it exists yet.
+
+    For the tools that *write* a vehicle's files (``tools/make_runway_scene.py`` writes the
+    scene, which :func:`vehicle_spec` needs to exist and to hold the MJCF names): the manifest
+    is read with the strict reader, nothing else of it is checked.
+    """
+    manifest = manifest_path(name)
+    where = str(manifest)
+    raw = yamlio.read_yaml(manifest, where, VehicleError)
+    if not isinstance(raw, dict):
+        _fail(where, None, "expected a mapping with the keys " + ", ".join(_TOP_KEYS))
+    if key not in raw:
+        _fail(where, key, "required key missing")
+    value = raw[key]
+    if not isinstance(value, str) or not value.strip():
+        _fail(where, key, f"allowed: a file name relative to {manifest.parent}", value)
+    return (manifest.parent / value).resolve()
