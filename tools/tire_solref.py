@@ -16,36 +16,35 @@ d near 1 the penetration instead follows the reference dynamics, whatever the wh
 (Measured: the exact J M^-1 J^T in place of A_approx gives a tyre 2.3x too stiff, and
 omitting the 1/d factor 5 % too stiff.)
 
-Run from the project root: ``python tools/tire_solref.py``. It rewrites the three tyre
-``solref`` attributes in assets/apache.xml (``--print`` only prints them).
+Run from the project root: ``python tools/tire_solref.py [--vehicle NAME]`` (default
+``apache``). It builds the vehicle (:class:`mjroll.vehicle.Vehicle`, its scene with the
+``parked`` keyframe), takes each tyre's stated stiffness and damping as the vehicle reads them
+from its MJCF (``Vehicle.gear``), and rewrites the tyres' ``solref`` attributes in the
+vehicle's MJCF (the manifest's ``mjcf``; ``--print`` only prints them).
 tests/model/test_gear.py checks the settled stiffness against the stated value, which is the
 real acceptance criterion.
 """
 
 import argparse
 import re
-from pathlib import Path
+import sys
 
 import mujoco
+from vehicle_arg import add_vehicle_argument, run
 
-ROOT = Path(__file__).resolve().parents[1]
-VEHICLE = ROOT / "assets" / "apache.xml"
+from mjroll.layout import WHEELS
+from mjroll.vehicle import Vehicle
 
 
-def solrefs() -> dict:
+def solrefs(vehicle: Vehicle) -> dict:
     """Tyre geom name -> (k_ref, b_ref) from the stated stiffness and damping."""
-    model = mujoco.MjModel.from_xml_path(str(ROOT / "assets" / "runway_scene.xml"))
+    model = vehicle.model
     data = mujoco.MjData(model)
-    if model.nkey and "parked" in [model.key(i).name for i in range(model.nkey)]:
-        mujoco.mj_resetDataKeyframe(model, data, model.key("parked").id)
-    else:
-        data.qpos[2] = 1.58
+    mujoco.mj_resetDataKeyframe(model, data, model.key("parked").id)
     mujoco.mj_forward(model, data)
-    stated = {
-        "tire_left": ("tire_stiffness_main", "tire_damping_main"),
-        "tire_right": ("tire_stiffness_main", "tire_damping_main"),
-        "tire_tail": ("tire_stiffness_tail", "tire_damping_tail"),
-    }
+    # the tyre geoms, in the order of the vehicle's gear arrays
+    stated = {f"tire_{w}": (float(vehicle.gear.tire_stiffness[i]),
+                            float(vehicle.gear.tire_damping[i])) for i, w in enumerate(WHEELS)}
     out = {}
     for i in range(data.ncon):
         c = data.contact[i]
@@ -53,8 +52,7 @@ def solrefs() -> dict:
         name = model.geom(gid).name
         if name not in stated:
             continue
-        k = float(model.numeric(stated[name][0]).data[0])
-        cdamp = float(model.numeric(stated[name][1]).data[0])
+        k, cdamp = stated[name]
         a_inv = float(data.efc_diagA[c.efc_address])
         d = float(model.geom_solimp[gid][0])
         out[name] = (k * a_inv * (1 - d), cdamp * a_inv * (1 - d))
@@ -65,22 +63,26 @@ def solrefs() -> dict:
     return out
 
 
-def main() -> None:
+def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_vehicle_argument(ap)
     ap.add_argument("--print", action="store_true", help="print only, do not rewrite the MJCF")
-    args = ap.parse_args()
-    values = solrefs()
+    args = ap.parse_args(argv)
+    vehicle = Vehicle(model=args.vehicle)
+    values = solrefs(vehicle)
     if args.print:
-        return
-    text = VEHICLE.read_text()
+        return 0
+    path = vehicle.spec.mjcf
+    text = path.read_text()
     for name, (k_ref, b_ref) in values.items():
-        pattern = rf'(<geom name="{name}" class="wheel" size="[^"]*" solref=")[^"]*(")'
+        pattern = rf'(<geom\b[^>]*\bname="{name}"[^>]*\bsolref=")[^"]*(")'
         text, n = re.subn(pattern, rf"\g<1>-{k_ref:.6g} -{b_ref:.6g}\g<2>", text)
         if n != 1:
-            raise SystemExit(f"{VEHICLE}: could not find the solref of {name}")
-    VEHICLE.write_text(text)
-    print(f"rewrote the tyre solref in {VEHICLE}")
+            raise SystemExit(f"{path}: could not find the solref of {name}")
+    path.write_text(text)
+    print(f"rewrote the tyre solref in {path}")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run(main))
