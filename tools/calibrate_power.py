@@ -50,9 +50,17 @@ freedom trim), the climb from :meth:`Trimmer.climb_rate_at_torque`, the hover po
     python tools/calibrate_power.py                  # fit from the drafted values
     python tools/calibrate_power.py --evaluate-only  # residual table at the file's values
     python tools/calibrate_power.py --ground-effect-check
+    python tools/calibrate_power.py --vehicle NAME   # another vehicle folder (default apache)
 
 It prints each target, its value, mjroll's value and sigma, before and after; paste the fitted
-values into ``assets/apache/forces.yaml`` with their ``calibrated_to`` (the script prints those too).
+values into the vehicle's force data (``assets/apache/forces.yaml``) with their
+``calibrated_to`` (the script prints those too).
+
+``--vehicle`` chooses whose force data and MJCF are evaluated and fitted (resolved through
+:mod:`mjroll.vehicles`, so a ``MJROLL_VEHICLES_DIR`` folder works too; an unknown name is one
+line and exit 2). The targets, priors, bounds and drafted start values above are the AH-64A's
+(its paper and dossier), so for another vehicle they say how far its data are from the
+Apache's; a vehicle's own targets would belong in its folder (not done yet).
 """
 
 from __future__ import annotations
@@ -62,12 +70,9 @@ import dataclasses
 import math
 import sys
 import time
-from pathlib import Path
-
 import numpy as np
 from scipy.optimize import least_squares
-
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from vehicle_arg import add_vehicle_argument, run, shown
 
 from mjroll import units  # noqa: E402
 from mjroll.forces import OUT_DOWNLOAD, OUT_MAIN_THRUST, load_aircraft_data  # noqa: E402
@@ -237,6 +242,7 @@ def ground_effect_check(data, vehicle):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    add_vehicle_argument(ap)
     ap.add_argument("--evaluate-only", action="store_true", help="residual table, no fit")
     ap.add_argument("--ground-effect-check", action="store_true")
     ap.add_argument("--start", type=float, nargs=5, default=None,
@@ -251,8 +257,9 @@ def main(argv=None):
                          "bucket; smaller steps see their plateaus, not the slope)")
     args = ap.parse_args(argv)
 
-    data = load_aircraft_data()
-    vehicle = Vehicle()
+    vehicle = Vehicle(model=args.vehicle)
+    force_data = vehicle.spec.force_data
+    data = load_aircraft_data(force_data)
     model = Model(data, vehicle)
     model.use_priors = not args.no_priors
     x_file = current_values(data)
@@ -272,7 +279,7 @@ def main(argv=None):
     before = print_table(model, x_drafted, "at the drafted values (before this calibration)")
     print(f"  (one evaluation: {time.perf_counter() - t0:.1f} s)")
     if np.any(np.abs(x_file - x_drafted) > 1e-12):
-        print_table(model, x_file, "at the values in assets/apache/forces.yaml")
+        print_table(model, x_file, f"at the values in {shown(force_data)}")
     if args.ground_effect_check:
         ground_effect_check(data, vehicle)
     if args.evaluate_only:
@@ -295,7 +302,7 @@ def main(argv=None):
         print(f"  {t.name:18s}" + "".join(f"{sol.jac[i, j] * (upper[j] - lower[j]):12.2f}"
                                           for j in range(len(PARAMS))))
 
-    print("\ncalibrated_to strings for assets/apache/forces.yaml:")
+    print(f"\ncalibrated_to strings for {shown(force_data)}:")
     summary = "; ".join(f"{t.name} {t.value:g} {t.unit} (sigma {t.sigma:g}): {after[t.name]:.1f}"
                         f" [before {before[t.name]:.1f}]" for t in TARGETS)
     for p, v0, v in zip(PARAMS, x_file, sol.x):
@@ -305,4 +312,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(main))
