@@ -4,6 +4,7 @@ Each vehicle is a folder ``assets/<name>/`` (``mjroll/_assets/<name>/`` in the i
 wheel) with a manifest ``vehicle.yaml``::
 
     name: apache
+    label: AH-64A                    # short display name: plot titles, report headings
     description: AH-64A Apache ...
     mjcf: ../apache.xml              # the aircraft's MJCF (paths relative to the folder)
     scene: ../runway_scene.xml       # the world it is placed in (includes the MJCF)
@@ -15,9 +16,16 @@ wheel) with a manifest ``vehicle.yaml``::
       gross_weight_lb: {min: ..., max: ..., source: ...}
       pitch_deg: {max: ..., source: ...}   # |pitch| beyond which a run ends attitude_limit
       roll_deg: {max: ..., source: ...}
+      speed_kt: {max: ..., source: ...}    # fastest true airspeed a trim accepts (mjroll trim)
     initial_controls:                # at brake release, before the pilot acts
       collective_deg: {value: ..., source: ...}
       pedal_deg: {value: ..., source: ...}
+
+Every ``limits`` and ``initial_controls`` entry carries its ``source``; the limits are what
+the code enforces for this aircraft (the scenario's and the CLI's ``gross_weight_lb`` range,
+the attitude that ends a run, the CLI's ``trim --speed-kt`` range), the label what the CLI's
+titles call it. A number that is not finite or outside its plausible range (weights from 1 lb,
+``max`` not below ``min``; attitudes 1-90 deg; speeds 1-300 kt) is refused in one line.
 
 Nothing about an aircraft lives in code: a second helicopter is a new folder (and tests). An
 unknown ``vehicle.model`` is an error that lists the ones available; a manifest that lacks a
@@ -68,6 +76,7 @@ class VehicleSpec:
     """One bundled vehicle (SI; paths absolute)."""
 
     name: str
+    label: str
     description: str
     folder: Path
     manifest: Path
@@ -80,6 +89,7 @@ class VehicleSpec:
     max_gross_mass: float     # [kg]
     max_pitch: float          # [rad]
     max_roll: float           # [rad]
+    max_speed: float          # [m/s] true airspeed
     initial_collective: float  # [rad]
     initial_pedal: float      # [rad]
     sources: dict = field(default_factory=dict, repr=False)
@@ -143,10 +153,10 @@ def _known(where, prefix, mapping, allowed):
                   + ", ".join(sorted(allowed)))
 
 
-_TOP_KEYS = ("name", "description", "mjcf", "scene", "force_data", "gear_data", "pilot_gains",
+_TOP_KEYS = ("name", "label", "description", "mjcf", "scene", "force_data", "gear_data", "pilot_gains",
              "limits", "initial_controls")
 _ENTRIES = {"limits": {"gross_weight_lb": ("min", "max"), "pitch_deg": ("max",),
-                       "roll_deg": ("max",)},
+                       "roll_deg": ("max",), "speed_kt": ("max",)},
             "initial_controls": {"collective_deg": ("value",), "pedal_deg": ("value",)}}
 
 
@@ -161,9 +171,11 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     for key in _TOP_KEYS:
         if key not in raw:
             _fail(where, key, "required key missing")
-    for key in ("name", "description"):
+    for key in ("name", "label", "description"):
         if not isinstance(raw[key], str) or not raw[key].strip():
             _fail(where, key, "allowed: a non-empty string", raw[key])
+    if "\n" in raw["label"].strip():
+        _fail(where, "label", "allowed: one line", raw["label"])
     gains = _mapping(where, raw, "pilot_gains")
     sections = {name: _mapping(where, raw, name) for name in _ENTRIES}
     sources = {}
@@ -184,6 +196,7 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     w_max = _number(where, "limits.gross_weight_lb.max", w_max, w_min)
     (pitch,) = entry("limits", "pitch_deg", ("max",))
     (roll,) = entry("limits", "roll_deg", ("max",))
+    (speed,) = entry("limits", "speed_kt", ("max",))
     (coll,) = entry("initial_controls", "collective_deg", ("value",))
     (pedal,) = entry("initial_controls", "pedal_deg", ("value",))
     scene = _file(where, folder, "scene", raw["scene"])
@@ -192,7 +205,7 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     except MjcfNameError as exc:
         raise VehicleError(str(exc)) from None
     return VehicleSpec(
-        name=str(raw["name"]), description=str(raw["description"]), folder=folder,
+        name=str(raw["name"]), label=raw["label"].strip(), description=str(raw["description"]), folder=folder,
         manifest=manifest,
         mjcf=_file(where, folder, "mjcf", raw["mjcf"]),
         scene=scene,
@@ -202,6 +215,7 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
         min_gross_mass=w_min * units.LB, max_gross_mass=w_max * units.LB,
         max_pitch=_number(where, "limits.pitch_deg.max", pitch, 1.0, 90.0) * units.DEG,
         max_roll=_number(where, "limits.roll_deg.max", roll, 1.0, 90.0) * units.DEG,
+        max_speed=_number(where, "limits.speed_kt.max", speed, 1.0, 300.0) * units.KT,
         initial_collective=_number(where, "initial_controls.collective_deg.value", coll, -20, 30)
         * units.DEG,
         initial_pedal=_number(where, "initial_controls.pedal_deg.value", pedal, -40, 40) * units.DEG,

@@ -7,6 +7,7 @@
 # The Apache's MJCF stays at assets/apache.xml, where the project's layout puts it; another
 # vehicle keeps its MJCF in its own folder.
 name: apache
+label: AH-64A                     # what titles and reports call it (mjroll power-curve)
 description: >-
   AH-64A Apache (two T700-GE-701C engines) on two main trailing-arm gears and a locked tail
   wheel, as in [PAPER] and [DOSSIER].
@@ -27,6 +28,9 @@ limits:
   roll_deg:
     max: 45.0
     source: "estimate: several times the largest roll of a normal takeoff (5 deg in paper_fig5); no AH-64A limit in the public data seen"
+  speed_kt:
+    max: 150
+    source: "estimate: the fastest true airspeed mjroll trim accepts. At 150 KTAS the advance ratio is 0.35 (tip speed 30.26 rad/s x 7.315 m = 221 m/s, forces.yaml); the rotor model (mjroll.rotor: small angles, no reverse-flow treatment) and the power calibration (targets 0-85 KTAS) are not meant beyond it. Not an AH-64A never-exceed speed"
 initial_controls:
   collective_deg:
     value: 2.0

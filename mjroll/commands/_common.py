@@ -73,14 +73,23 @@ def _print_json(obj) -> None:
     sys.stdout.write("\n")
 
 
-def _conditions(args):
-    """SI (gross mass, pressure altitude, temperature or None) of --weight-lb ... --oat-c."""
-    from mjroll import units, vehicles
+def _vehicle(args):
+    """The :class:`mjroll.vehicles.VehicleSpec` of ``--vehicle`` (the scenario default when
+    not given): its limits and label are the command's."""
+    from mjroll import vehicles
 
     try:
-        spec = vehicles.vehicle_spec(getattr(args, "vehicle", None) or vehicles.DEFAULT_VEHICLE)
+        return vehicles.vehicle_spec(getattr(args, "vehicle", None) or vehicles.DEFAULT_VEHICLE)
     except vehicles.VehicleError as exc:
         raise InputError(f"--vehicle {args.vehicle}: {exc}") from None
+
+
+def _conditions(args):
+    """SI (gross mass, pressure altitude, temperature or None) of --weight-lb ... --oat-c;
+    the weight range is the vehicle's (its manifest's ``limits.gross_weight_lb``)."""
+    from mjroll import units
+
+    spec = _vehicle(args)
     weight = _check_range("--weight-lb", args.weight_lb, spec.min_gross_mass / units.LB,
                           spec.max_gross_mass / units.LB, "lb")
     altitude = _check_range("--altitude-ft", args.altitude_ft, -1000, 15000, "ft")
@@ -104,8 +113,10 @@ def _trimmer(args):
 
 
 def _add_condition_args(p):
+    from mjroll.vehicles import DEFAULT_VEHICLE
+
     p.add_argument("--vehicle", default=None, metavar="NAME",
-                   help="bundled vehicle (default: apache)")
+                   help=f"bundled vehicle (default: {DEFAULT_VEHICLE}, the scenario default)")
     p.add_argument("--weight-lb", type=float, required=True, help="gross weight [lb]")
     p.add_argument("--altitude-ft", type=float, default=0.0, help="pressure altitude [ft] (default 0)")
     p.add_argument("--oat-c", type=float, default=None, help="outside air temperature [degC] (default ISA)")

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from mjroll.commands._common import (
     EXIT_FAILED_OUTCOME, InputError, _add_condition_args, _check_range, _print_json,
-    _trim_provenance, _trimmer, _conditions, print_table,
+    _trim_provenance, _trimmer, _conditions, _vehicle, print_table,
 )
 
 __all__ = ["register", "cmd_trim", "cmd_speeds", "cmd_power_curve"]
@@ -15,7 +15,8 @@ def register(sub) -> None:
     """Add ``trim``, ``speeds`` and ``power-curve`` to ``parser.add_subparsers()``."""
     p = sub.add_parser("trim", help="steady trim: controls, attitude and torque")
     _add_condition_args(p)
-    p.add_argument("--speed-kt", type=float, required=True, help="true airspeed [kt]")
+    p.add_argument("--speed-kt", type=float, required=True,
+                   help="true airspeed [kt], 0 to the vehicle's limits.speed_kt.max")
     p.add_argument("--climb-fpm", type=float, default=0.0, help="climb rate [ft/min] (default 0)")
     p.add_argument("--wheel-height-ft", type=float, default=None,
                    help="wheel height above the runway [ft] (default: out of ground effect)")
@@ -61,7 +62,8 @@ def cmd_trim(args) -> int:
     from mjroll import units
     from mjroll.trim import OGE_HEIGHT
 
-    speed = _check_range("--speed-kt", args.speed_kt, 0, 150, "kt")
+    spec = _vehicle(args)  # its limits.speed_kt bounds the airspeed
+    speed = _check_range("--speed-kt", args.speed_kt, 0, spec.max_speed / units.KT, "kt")
     climb = _check_range("--climb-fpm", args.climb_fpm, -3000, 3000, "ft/min")
     if speed > 0 and abs(climb * units.FPM) > speed * units.KT:
         raise InputError(f"--climb-fpm {climb:g}: faster than the airspeed {speed:g} kt")
@@ -147,7 +149,8 @@ def cmd_power_curve(args) -> int:
     if out is not None:
         path = plot_power_curve(curves, out, ratings={"takeoff 100 %": 1.0,
                                                       f"OEI contingency {oei:.0f} %": oei / 100},
-                                title=f"AH-64A level flight, {args.weight_lb:g} lb, "
+                                title=f"{_vehicle(args).label} level flight, "
+                                      f"{args.weight_lb:g} lb, "
                                       f"{args.altitude_ft:g} ft")
     if args.json:
         _print_json(outputs.json_safe({
