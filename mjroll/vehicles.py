@@ -99,21 +99,33 @@ class VehicleSpec:
         return self.pilot_gains.get(pilot)
 
 
+def _bundled_dirs() -> list[Path]:
+    """The installed wheel's vehicle folder, then the source tree's."""
+    here = Path(__file__).resolve().parent
+    return [here / "_assets", here.parent / "assets"]
+
+
 def assets_dirs() -> list[Path]:
     """Folders that hold vehicles: those of ``MJROLL_VEHICLES_DIR``, then the installed
     wheel's, then the source tree's."""
-    here = Path(__file__).resolve().parent
     extra = [Path(p) for p in os.environ.get(VEHICLES_DIR_ENV, "").split(os.pathsep) if p]
-    return [d for d in extra + [here / "_assets", here.parent / "assets"] if d.is_dir()]
+    return [d for d in extra + _bundled_dirs() if d.is_dir()]
+
+
+def _names(bases) -> list[str]:
+    return sorted({m.parent.name for base in bases for m in Path(base).glob(f"*/{MANIFEST}")})
+
+
+def bundled_vehicles() -> list[str]:
+    """Names of the vehicles shipped with mjroll (the package's own folders, not those of
+    ``MJROLL_VEHICLES_DIR``), sorted: what ``tests/model/test_bundled_vehicles.py`` runs
+    over."""
+    return _names(d for d in _bundled_dirs() if d.is_dir())
 
 
 def available_vehicles() -> list[str]:
     """Names of the vehicles (folders with a ``vehicle.yaml``), sorted."""
-    names = set()
-    for base in assets_dirs():
-        for manifest in base.glob(f"*/{MANIFEST}"):
-            names.add(manifest.parent.name)
-    return sorted(names)
+    return _names(assets_dirs())
 
 
 def _fail(where, key, what, value=NO_VALUE):
