@@ -120,3 +120,14 @@ def test_weight_range_comes_from_the_vehicle(vdir, capsys):
     err = capsys.readouterr().err
     assert code == 2 and "allowed 14000 to 23000 lb" in err, err
     assert vehicles.vehicle_spec("light").min_gross_mass == pytest.approx(14000 * units.LB)
+
+
+def test_one_default_vehicle():
+    """The scenario schema's ``vehicle.model`` default is the name the code falls back to
+    (:data:`mjroll.vehicles.DEFAULT_VEHICLE`: the tools', the commands' ``--vehicle``), so
+    there is one default vehicle, the scenario default; and it is a bundled folder."""
+    from mjroll.scenario_schema import SCHEMA
+
+    (model,) = [k for k in SCHEMA if (k.section, k.name) == ("vehicle", "model")]
+    assert model.default == vehicles.DEFAULT_VEHICLE
+    assert vehicles.DEFAULT_VEHICLE in vehicles.bundled_vehicles()
