@@ -37,7 +37,11 @@ manifest, the key, the value and what is allowed (:class:`VehicleError`, an
 
 Vehicles are looked up first in the folders of the environment variable
 ``MJROLL_VEHICLES_DIR`` (``os.pathsep``-separated; each holds ``<name>/vehicle.yaml``
-folders, like JSBSim's aircraft path), then in the bundled ones.
+folders, like JSBSim's aircraft path), then in the bundled ones. :func:`available_vehicles`
+lists them all, :func:`bundled_vehicles` only the shipped ones (what the per-vehicle test runs
+over), :func:`manifest_path` resolves a name, and :func:`declared_path` reads one path of a
+manifest without loading the rest (for the tools under ``tools/`` that write a vehicle's
+scene, solref and keyframe: they take ``--vehicle NAME``, ``tools/vehicle_arg.py``).
 
 :func:`mjroll.vehicle_check.check_vehicle` loads and checks the *whole* vehicle (manifest,
 MJCF names, force data, gear data, pilot gains) without MuJoCo, for ``mjroll validate``.
