@@ -23,6 +23,8 @@ if str(ROOT) not in sys.path:
 from mjroll import vehicles  # noqa: E402
 from mjroll.errors import InputDataError  # noqa: E402
 
+__all__ = ["EXIT_BAD_INPUT", "ROOT", "add_vehicle_argument", "run", "shown"]
+
 EXIT_BAD_INPUT = 2
 
 
