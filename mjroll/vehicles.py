@@ -4,6 +4,7 @@ Each vehicle is a folder ``assets/<name>/`` (``mjroll/_assets/<name>/`` in the i
 wheel) with a manifest ``vehicle.yaml``::
 
     name: apache
+    label: AH-64A                    # short display name: plot titles, report headings
     description: AH-64A Apache ...
     mjcf: ../apache.xml              # the aircraft's MJCF (paths relative to the folder)
     scene: ../runway_scene.xml       # the world it is placed in (includes the MJCF)
@@ -15,9 +16,16 @@ wheel) with a manifest ``vehicle.yaml``::
       gross_weight_lb: {min: ..., max: ..., source: ...}
       pitch_deg: {max: ..., source: ...}   # |pitch| beyond which a run ends attitude_limit
       roll_deg: {max: ..., source: ...}
+      speed_kt: {max: ..., source: ...}    # fastest true airspeed a trim accepts (mjroll trim)
     initial_controls:                # at brake release, before the pilot acts
       collective_deg: {value: ..., source: ...}
       pedal_deg: {value: ..., source: ...}
+
+Every ``limits`` and ``initial_controls`` entry carries its ``source``; the limits are what
+the code enforces for this aircraft (the scenario's and the CLI's ``gross_weight_lb`` range,
+the attitude that ends a run, the CLI's ``trim --speed-kt`` range), the label what the CLI's
+titles call it. A number that is not finite or outside its plausible range (weights from 1 lb,
+``max`` not below ``min``; attitudes 1-90 deg; speeds 1-300 kt) is refused in one line.
 
 Nothing about an aircraft lives in code: a second helicopter is a new folder (and tests). An
 unknown ``vehicle.model`` is an error that lists the ones available; a manifest that lacks a
@@ -29,7 +37,11 @@ manifest, the key, the value and what is allowed (:class:`VehicleError`, an
 
 Vehicles are looked up first in the folders of the environment variable
 ``MJROLL_VEHICLES_DIR`` (``os.pathsep``-separated; each holds ``<name>/vehicle.yaml``
-folders, like JSBSim's aircraft path), then in the bundled ones.
+folders, like JSBSim's aircraft path), then in the bundled ones. :func:`available_vehicles`
+lists them all, :func:`bundled_vehicles` only the shipped ones (what the per-vehicle test runs
+over), :func:`manifest_path` resolves a name, and :func:`declared_path` reads one path of a
+manifest without loading the rest (for the tools under ``tools/`` that write a vehicle's
+scene, solref and keyframe: they take ``--vehicle NAME``, ``tools/vehicle_arg.py``).
 
 :func:`mjroll.vehicle_check.check_vehicle` loads and checks the *whole* vehicle (manifest,
 MJCF names, force data, gear data, pilot gains) without MuJoCo, for ``mjroll validate``.
@@ -68,6 +80,7 @@ class VehicleSpec:
     """One bundled vehicle (SI; paths absolute)."""
 
     name: str
+    label: str
     description: str
     folder: Path
     manifest: Path
@@ -80,6 +93,7 @@ class VehicleSpec:
     max_gross_mass: float     # [kg]
     max_pitch: float          # [rad]
     max_roll: float           # [rad]
+    max_speed: float          # [m/s] true airspeed
     initial_collective: float  # [rad]
     initial_pedal: float      # [rad]
     sources: dict = field(default_factory=dict, repr=False)
@@ -89,21 +103,33 @@ class VehicleSpec:
         return self.pilot_gains.get(pilot)
 
 
+def _bundled_dirs() -> list[Path]:
+    """The installed wheel's vehicle folder, then the source tree's."""
+    here = Path(__file__).resolve().parent
+    return [here / "_assets", here.parent / "assets"]
+
+
 def assets_dirs() -> list[Path]:
     """Folders that hold vehicles: those of ``MJROLL_VEHICLES_DIR``, then the installed
     wheel's, then the source tree's."""
-    here = Path(__file__).resolve().parent
     extra = [Path(p) for p in os.environ.get(VEHICLES_DIR_ENV, "").split(os.pathsep) if p]
-    return [d for d in extra + [here / "_assets", here.parent / "assets"] if d.is_dir()]
+    return [d for d in extra + _bundled_dirs() if d.is_dir()]
+
+
+def _names(bases) -> list[str]:
+    return sorted({m.parent.name for base in bases for m in Path(base).glob(f"*/{MANIFEST}")})
+
+
+def bundled_vehicles() -> list[str]:
+    """Names of the vehicles shipped with mjroll (the package's own folders, not those of
+    ``MJROLL_VEHICLES_DIR``), sorted: what ``tests/model/test_bundled_vehicles.py`` runs
+    over."""
+    return _names(d for d in _bundled_dirs() if d.is_dir())
 
 
 def available_vehicles() -> list[str]:
     """Names of the vehicles (folders with a ``vehicle.yaml``), sorted."""
-    names = set()
-    for base in assets_dirs():
-        for manifest in base.glob(f"*/{MANIFEST}"):
-            names.add(manifest.parent.name)
-    return sorted(names)
+    return _names(assets_dirs())
 
 
 def _fail(where, key, what, value=NO_VALUE):
@@ -143,10 +169,10 @@ def _known(where, prefix, mapping, allowed):
                   + ", ".join(sorted(allowed)))
 
 
-_TOP_KEYS = ("name", "description", "mjcf", "scene", "force_data", "gear_data", "pilot_gains",
+_TOP_KEYS = ("name", "label", "description", "mjcf", "scene", "force_data", "gear_data", "pilot_gains",
              "limits", "initial_controls")
 _ENTRIES = {"limits": {"gross_weight_lb": ("min", "max"), "pitch_deg": ("max",),
-                       "roll_deg": ("max",)},
+                       "roll_deg": ("max",), "speed_kt": ("max",)},
             "initial_controls": {"collective_deg": ("value",), "pedal_deg": ("value",)}}
 
 
@@ -161,9 +187,11 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     for key in _TOP_KEYS:
         if key not in raw:
             _fail(where, key, "required key missing")
-    for key in ("name", "description"):
+    for key in ("name", "label", "description"):
         if not isinstance(raw[key], str) or not raw[key].strip():
             _fail(where, key, "allowed: a non-empty string", raw[key])
+    if "\n" in raw["label"].strip():
+        _fail(where, "label", "allowed: one line", raw["label"])
     gains = _mapping(where, raw, "pilot_gains")
     sections = {name: _mapping(where, raw, name) for name in _ENTRIES}
     sources = {}
@@ -184,6 +212,7 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     w_max = _number(where, "limits.gross_weight_lb.max", w_max, w_min)
     (pitch,) = entry("limits", "pitch_deg", ("max",))
     (roll,) = entry("limits", "roll_deg", ("max",))
+    (speed,) = entry("limits", "speed_kt", ("max",))
     (coll,) = entry("initial_controls", "collective_deg", ("value",))
     (pedal,) = entry("initial_controls", "pedal_deg", ("value",))
     scene = _file(where, folder, "scene", raw["scene"])
@@ -192,7 +221,7 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     except MjcfNameError as exc:
         raise VehicleError(str(exc)) from None
     return VehicleSpec(
-        name=str(raw["name"]), description=str(raw["description"]), folder=folder,
+        name=str(raw["name"]), label=raw["label"].strip(), description=str(raw["description"]), folder=folder,
         manifest=manifest,
         mjcf=_file(where, folder, "mjcf", raw["mjcf"]),
         scene=scene,
@@ -202,6 +231,7 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
         min_gross_mass=w_min * units.LB, max_gross_mass=w_max * units.LB,
         max_pitch=_number(where, "limits.pitch_deg.max", pitch, 1.0, 90.0) * units.DEG,
         max_roll=_number(where, "limits.roll_deg.max", roll, 1.0, 90.0) * units.DEG,
+        max_speed=_number(where, "limits.speed_kt.max", speed, 1.0, 300.0) * units.KT,
         initial_collective=_number(where, "initial_controls.collective_deg.value", coll, -20, 30)
         * units.DEG,
         initial_pedal=_number(where, "initial_controls.pedal_deg.value", pedal, -40, 40) * units.DEG,
@@ -209,16 +239,44 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     )
 
 
-def vehicle_spec(name: str) -> VehicleSpec:
-    """The bundled vehicle ``name``; :class:`VehicleError` listing the available ones if none."""
+def manifest_path(name: str) -> Path:
+    """The manifest of the vehicle ``name`` (the first of :func:`assets_dirs` that has it);
+    :class:`VehicleError` listing the available ones if none."""
     text = str(name)
     if NAME_RE.match(text):
         for base in assets_dirs():
             manifest = base / text / MANIFEST
             if manifest.is_file():
-                return _load(manifest.resolve(), manifest.stat().st_mtime)
+                return manifest.resolve()
     available = available_vehicles()
     close = difflib.get_close_matches(text, available, n=1)
     hint = f"did you mean '{close[0]}'? " if close else ""
     raise VehicleError(f"no bundled vehicle {text!r}; {hint}available: "
                        + (", ".join(available) or "none"))
+
+
+def vehicle_spec(name: str) -> VehicleSpec:
+    """The bundled vehicle ``name``; :class:`VehicleError` listing the available ones if none."""
+    manifest = manifest_path(name)
+    return _load(manifest, manifest.stat().st_mtime)
+
+
+def declared_path(name: str, key: str) -> Path:
+    """The file that the manifest of vehicle ``name`` names under ``key`` (``mjcf``,
+    ``scene``, ...), resolved against the vehicle's folder, whether or not it exists yet.
+
+    For the tools that *write* a vehicle's files (``tools/make_runway_scene.py`` writes the
+    scene, which :func:`vehicle_spec` needs to exist and to hold the MJCF names): the manifest
+    is read with the strict reader, nothing else of it is checked.
+    """
+    manifest = manifest_path(name)
+    where = str(manifest)
+    raw = yamlio.read_yaml(manifest, where, VehicleError)
+    if not isinstance(raw, dict):
+        _fail(where, None, "expected a mapping with the keys " + ", ".join(_TOP_KEYS))
+    if key not in raw:
+        _fail(where, key, "required key missing")
+    value = raw[key]
+    if not isinstance(value, str) or not value.strip():
+        _fail(where, key, f"allowed: a file name relative to {manifest.parent}", value)
+    return (manifest.parent / value).resolve()
