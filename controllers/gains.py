@@ -8,7 +8,9 @@ table (:data:`mjroll.suffixes.SUFFIXES`: ``_deg``, ``_deg_s``, ``_fpm``, ``_ft``
 raises :class:`PilotGainsError` (an :class:`mjroll.errors.InputDataError`, one line naming
 the file, the key, the value and what is allowed) on any problem: an unknown section or key
 (with the nearest valid one), a value that is not a finite number, a time or rate limit that
-is not positive, a missing gain.
+is not positive, a lower control or attitude limit not below its upper one, a roll limit that
+is not positive, a missing gain. A file it loads builds the pilot (the blocks' own checks
+cannot fail on it with a valid time step).
 
 Imports only the input layer of mjroll (no numba, no MuJoCo), so ``mjroll validate`` can load
 a vehicle's gains cheaply.
@@ -140,7 +142,23 @@ def _load_gains(name, mtime_ns, size) -> dict:
             scale = factor(suffix) if suffix else 1.0
             sec[base] = value * scale if scale != 1.0 else value
         out[section] = sec
+    for section, low, high in _ORDERED:
+        a, b = out[section][low], out[section][high]
+        if not a < b:
+            raise PilotGainsError(f"{path}: {section}.{low}_deg = {show_value(raw[section][low + '_deg'])} "
+                                  f"and {section}.{high}_deg = {show_value(raw[section][high + '_deg'])}: "
+                                  f"allowed: {low} below {high}")
+    if not out["lateral"]["roll_limit"] > 0:
+        raise PilotGainsError(f"{path}: lateral.roll_limit_deg = "
+                              f"{show_value(raw['lateral']['roll_limit_deg'])}: allowed: > 0")
     return out
+
+
+_ORDERED = (("collective", "min", "max"), ("longitudinal", "min", "max"),
+            ("longitudinal", "pitch_min", "pitch_max"), ("lateral", "min", "max"),
+            ("directional", "min", "max"))
+"""Pairs of limits that must be ordered (the pilot's PIDs and attitude limits are built from
+them: a loaded gains file always builds)."""
 
 
 

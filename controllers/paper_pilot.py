@@ -45,21 +45,33 @@ should.
 
 from __future__ import annotations
 
+import functools
+import math
+
 import numpy as np
 
-from mjroll._jit import py_func
 from mjroll.types import (
     C_PHASE, CMD_FIELDS, N_CMD, N_CONTROLS, N_OBS, OBS_FIELDS, PHASE_CODES, Command, Controls,
     Observation, PilotKernel, controls_from_array, controls_to_array,
 )
-from . import paper_kernel
 
 from .gains import load_gains
 
 __all__ = ["PaperPilot"]
 
 
-_RESET, _STEP = py_func(paper_kernel.paper_reset), py_func(paper_kernel.paper_step)
+@functools.cache
+def _law():
+    """``(paper_kernel, reset, step)``: the law's module and the plain-Python bodies of its
+    two kernels, imported when a pilot is first built (so that :meth:`PaperPilot.check`, and
+    ``mjroll validate`` with it, need not import numba)."""
+    from mjroll._jit import py_func
+
+    from . import paper_kernel
+
+    return paper_kernel, py_func(paper_kernel.paper_reset), py_func(paper_kernel.paper_step)
+
+
 _OBS_SLOTS = tuple(enumerate(OBS_FIELDS))
 _CMD_SLOTS = tuple((i, name) for i, name in enumerate(CMD_FIELDS) if i != C_PHASE)
 
@@ -91,29 +103,43 @@ class PaperPilot:
     """
 
     def __init__(self, dt: float, gain_scale: float = 1.0, gains_file=None):
+        self.gains = self.check(dt, gain_scale, gains_file)
         self.dt = float(dt)
         self.gain_scale = float(gain_scale)
-        self.gains = load_gains(gains_file)
-        self.params, self.state = paper_kernel.build(self.gains, self.dt, self.gain_scale)
+        kernel, self._reset, self._step = _law()
+        self.params, self.state = kernel.build(self.gains, self.dt, self.gain_scale)
         self._obs, self._cmd, self._ctl = np.zeros(N_OBS), np.zeros(N_CMD), np.zeros(N_CONTROLS)
+
+    @classmethod
+    def check(cls, dt: float, gain_scale: float = 1.0, gains_file=None) -> dict:
+        """What building this pilot would refuse, without building it (no kernels, no numba:
+        ``mjroll validate`` calls it through :func:`mjroll.runnable.check_runnable`): the
+        gains file (:func:`controllers.gains.load_gains`, whose checks make every file it
+        loads buildable), a time step and a gain scale that are finite and positive. Returns
+        the gains (SI); raises ValueError or :class:`controllers.gains.PilotGainsError`."""
+        for name, value in (("dt", dt), ("gain_scale", gain_scale)):
+            if isinstance(value, bool) or not (math.isfinite(float(value)) and float(value) > 0):
+                raise ValueError(f"{name} = {value!r}: allowed: a finite number > 0")
+        return load_gains(gains_file)
 
     # ------------------------------------------------------------------ interface
     def kernel(self) -> PilotKernel:
         """This pilot compiled: the law's C callbacks on this pilot's arrays, for the
         compiled loop (:mod:`mjroll.loop`)."""
-        return PilotKernel(reset=paper_kernel.paper_reset, step=paper_kernel.callbacks()[1],
+        kernel = _law()[0]
+        return PilotKernel(reset=kernel.paper_reset, step=kernel.callbacks()[1],
                            params=self.params, state=self.state)
 
     def reset(self, obs: Observation, command: Command, controls: Controls) -> None:
         """Start from the current state and controls (bumpless)."""
         self._pack(obs, command, controls)
-        _RESET(self.params, self.state, self._obs, self._cmd, self._ctl)
+        self._reset(self.params, self.state, self._obs, self._cmd, self._ctl)
         controls_from_array(self._ctl, controls)
 
     def step(self, obs: Observation, command: Command, controls: Controls) -> None:
         """Update the four controls (and the brake) for the next step."""
         self._pack(obs, command, controls)
-        _STEP(self.params, self.state, self._obs, self._cmd, self._ctl)
+        self._step(self.params, self.state, self._obs, self._cmd, self._ctl)
         controls_from_array(self._ctl, controls)
 
     def _pack(self, obs: Observation, command: Command, controls: Controls) -> None:

@@ -27,6 +27,10 @@ constructor that accepts the keyword arguments ``dt`` [s], ``gain_scale`` [-] an
 ``gains_file`` (a path or None). :func:`resolve_pilot` checks all of this and raises
 :class:`PilotError` (a ``ValueError``) with a one-line message naming the scenario file, the
 key, the value and what is allowed, so ``mjroll validate`` refuses what ``mjroll run`` would.
+A pilot may also offer a class method ``check(dt, gain_scale, gains_file)`` that refuses what
+its constructor would without building it (the paper pilot's loads and checks its gains but
+imports no kernels): :func:`mjroll.runnable.check_runnable` calls it when present, and
+otherwise builds the pilot once.
 
 Layer 3 (with config and types): no mujoco, no simulation imports.
 """

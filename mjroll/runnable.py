@@ -59,7 +59,11 @@ def check_runnable(scenario) -> None:
 
     try:
         cls = resolve_pilot(pilot.controller, scenario.source)
-        cls(dt=1.0 / pilot.update_rate, gain_scale=pilot.gain_scale,
+        # a pilot's optional check() refuses what building it would, without building it
+        # (the paper pilot's needs no numba); else it is built
+        check = getattr(cls, "check", None)
+        (check if callable(check) else cls)(
+            dt=1.0 / pilot.update_rate, gain_scale=pilot.gain_scale,
             gains_file=pilot_gains_file(scenario, vehicle_spec(scenario.vehicle.model)))
     except PilotError as exc:
         raise NotAvailableError(str(exc)) from None

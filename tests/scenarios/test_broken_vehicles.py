@@ -116,6 +116,9 @@ CASES = [
     ("gains nan", "broken/paper_pilot.yaml", _sub("  kp: 0.1 ", "  kp: .nan "), "a finite number"),
     ("gains negative time", "broken/paper_pilot.yaml", _sub("  t_lead_s: 0.5", "  t_lead_s: -0.5"),
      "t_lead_s = -0.5"),
+    ("gains collective limits crossed", "broken/paper_pilot.yaml",
+     _sub("  min_deg: 0.0\n  max_deg: 22.0", "  min_deg: 22.0\n  max_deg: 0.0"),
+     "collective.min_deg = 22.0 and collective.max_deg = 0.0: allowed: min below max"),
     # the MJCF contract
     ("mjcf renamed tyre geom", "apache.xml", _sub('<geom name="tire_left"', '<geom name="tyre_left"'),
      "<geom name='tire_left'>"),

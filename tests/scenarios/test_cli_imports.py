@@ -88,10 +88,10 @@ def test_cheap_commands_import_no_mujoco(argv):
     pytest.param(["validate", "paper_fig5"], marks=pytest.mark.xfail(strict=True, reason=(
         "validate still imports numba: vehicle_check loads the force and gear data with "
         "mjroll.forces.load_aircraft_data and mjroll.gear.load_gear_data, whose modules hold "
-        "the njit kernels (and forces imports rotor, aero, engine), and check_runnable builds "
-        "the paper pilot, whose module imports its compiled kernels (controllers.blocks, "
-        "paper_kernel); the loaders and parameter dataclasses must move to numba-free modules "
-        "and the pilot's kernels be imported when first flown"))),
+        "the njit kernels (and forces imports aero and engine, whose parameter classes sit "
+        "beside their kernels); the pilot no longer does (PaperPilot.check loads its gains "
+        "without its kernels): the loaders and parameter classes must move to numba-free "
+        "modules"))),
 ])
 def test_cheap_commands_import_neither_numba_nor_mujoco(argv):
     got, done = _probe(argv)
@@ -108,3 +108,27 @@ def test_check_runnable_knows_the_simulations_procedures():
     assert set(sim.PROCEDURES) == set(PROCEDURE_KINDS)
     assert {k for k, cls in sim.PROCEDURES.items() if issubclass(cls, sim.Takeoff)} == \
         set(TAKEOFF_KINDS)
+
+
+def test_validate_checks_the_pilot_without_its_kernels():
+    """validate refuses what building the paper pilot would (its gains) but imports neither
+    the law's kernels nor its blocks: PaperPilot.check, not the constructor."""
+    code = ("import sys; from mjroll import cli; code = cli.main(['validate', 'paper_fig5']); "
+            "print(code, sorted(m for m in sys.modules if m.endswith(('paper_kernel', "
+            "'.blocks'))))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=120)
+    assert done.stdout.strip().splitlines()[-1] == "0 []", done.stdout + done.stderr[-2000:]
+
+
+def test_the_pilot_check_refuses_what_the_constructor_refuses(tmp_path):
+    from mjroll.controllers.paper_pilot import PaperPilot
+    from mjroll.vehicles import vehicle_spec
+
+    gains = vehicle_spec("apache").pilot_gains["paper"]
+    for dt, scale in ((0.0, 1.0), (float("nan"), 1.0), (0.008, -1.0), (0.008, float("inf"))):
+        for make in (PaperPilot.check, PaperPilot):
+            with pytest.raises(ValueError):
+                make(dt=dt, gain_scale=scale, gains_file=gains)
+    assert PaperPilot.check(dt=0.008, gain_scale=1.0, gains_file=gains) == \
+        PaperPilot(dt=0.008, gain_scale=1.0, gains_file=gains).gains
