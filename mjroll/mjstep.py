@@ -58,6 +58,7 @@ from typing import NamedTuple
 import mujoco
 
 from mjroll._jit import JIT_ENABLED, njit
+from mjroll.errors import InputDataError
 
 __all__ = ["MODE_ENV", "TESTED", "MjStepError", "Stepper", "stepper", "handles",
            "mj_step_call", "python_step"]
@@ -69,8 +70,9 @@ TESTED = ">=4.0,<4.3"
 requirement (``tests/unit/test_mjstep.py`` checks that the two agree)."""
 
 
-class MjStepError(RuntimeError):
-    """The fast path was demanded (``MJROLL_MJSTEP=c``) and cannot be had; one line."""
+class MjStepError(InputDataError):
+    """The fast path was demanded (``MJROLL_MJSTEP=c``) and cannot be had, or the variable
+    has a value that is not a mode; one line (an input error: the CLI prints it, exit 2)."""
 
 
 class Stepper(NamedTuple):

@@ -205,3 +205,16 @@ def test_the_tested_range_is_the_one_required():
     deps = tomllib.loads(pyproject.read_text())["project"]["dependencies"]
     assert f"mujoco{mjstep.TESTED}" in deps
     assert mujoco.__version__ in SpecifierSet(mjstep.TESTED)
+
+
+@pytest.mark.skipif(not JIT_ENABLED, reason="numba not active")
+def test_the_cli_reports_a_bad_mode_in_one_line_exit_2(fresh, tmp_path, capsys):
+    """An environment the user set wrongly is bad input, not an internal error."""
+    from mjroll import cli
+
+    fresh.setenv(mjstep.MODE_ENV, "fast")
+    code = cli.main(["run", "paper_fig5", "--quiet", "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1, err
+    assert err[0].startswith("mjroll: error: MJROLL_MJSTEP='fast': allowed:"), err
+    assert not (tmp_path / "o" / "summary.json").exists()
