@@ -321,8 +321,8 @@ def _code_hash() -> str:
 
         h = hashlib.sha256()
         here = Path(__file__).resolve().parent
-        for name in ("trim", "forces", "rotor", "rotor_algebra", "aero", "engine", "atmosphere",
-                     "vehicle", "gear", "frames"):
+        for name in ("trim", "forces", "rotor", "rotor_algebra", "aero", "surfaces", "engine",
+                     "atmosphere", "vehicle", "gear", "frames", "layout"):
             h.update((here / f"{name}.py").read_bytes())
         _CODE_HASH.append(h.hexdigest())
     return _CODE_HASH[0]

@@ -22,7 +22,8 @@ LAYERS = {
     "scenario_schema": 3, "scenario_load": 3, "scenario_export": 3, "mjcf_contract": 3,
     "controllers": 3,  # the pilots package (mjroll.controllers): config, types, input layer
     "outputs": 3,  # output files and provenance: beside the configuration (sim.py writes)
-    "rotor": 4, "rotor_algebra": 4, "aero": 4, "gear": 4, "engine": 4, "forces": 4,
+    "rotor": 4, "rotor_algebra": 4, "aero": 4, "surfaces": 4, "gear": 4, "engine": 4,
+    "forces": 4,
     "vehicle_check": 4, "runnable": 4,  # what validate and run refuse before simulating
     "vehicle": 5, "mjstep": 5,
     # the aircraft in one state (trim, its speeds) and the logic read each step
