@@ -66,10 +66,10 @@ def _loop_wake(n, p, out):
 
 
 @njit(cache=False)
-def _loop_total(n, st, ctl, geo, a, b, c, d, e, f, g, h, k, tf, scratch, out):
+def _loop_total(n, st, ctl, geo, a, b, c, d, surf, wake, tf, scratch, out, sout):
     for i in range(n):
         st[forces.ST_U] = -30.0 + 1e-6 * i
-        forces.vehicle_wrench(st, ctl, geo, a, b, c, d, e, f, g, h, k, tf, scratch, out)
+        forces.vehicle_wrench(st, ctl, geo, a, b, c, d, surf, wake, tf, scratch, out, sout)
 
 
 def _time(fn, n, repeat):
@@ -101,6 +101,7 @@ def main() -> None:
     so = np.zeros(aero.SF_OUT_SIZE)
     wo = np.zeros(aero.WK_OUT_SIZE)
 
+    stab = m.p_surf[m.surface_names.index("stabilator")]
     rows = []
     rows.append(("main rotor (blade element, inflow, flapping)",
                  _time(lambda k: _loop_rotor(k, m.p_main, ro), n, rep)))
@@ -109,12 +110,12 @@ def main() -> None:
     rows.append(("fuselage (ADS-10, full sphere)", _time(lambda k: _loop_fuselage(k, m.p_fus, fo), n, rep)))
     rows.append(("download", _time(lambda k: _loop_download(k, m.p_dl, do), n, rep)))
     rows.append(("one lifting surface (+ stabilator schedule)",
-                 _time(lambda k: _loop_surface(k, m.p_stab, m.p_sched, so), n, rep)))
+                 _time(lambda k: _loop_surface(k, stab, stab[forces.SF_SCHEDULE:], so), n, rep)))
     rows.append(("main-rotor wake at one point", _time(lambda k: _loop_wake(k, m.p_wake, wo), n, rep)))
     rows.append(("fused kernel vehicle_wrench (all of the above, in numba)",
                  _time(lambda k: _loop_total(k, *m._args), n, rep)))
 
-    args_fw = flight._args
+    args_fw = flight.wrench_args
 
     def from_python(k):
         fw = forces.flight_wrench

@@ -19,8 +19,9 @@ Frames and points of application
   wake: the wake's vertical load on the fuselage and on the stub wings is the download
   (:func:`download_force`); adding the wake to them as well would count it twice.
 - Fuselage: force and moment at the fuselage reference point (site chosen by the lead, normally
-  the CG). Surfaces: force at the surface's aerodynamic centre (sites ``wing_ac``,
-  ``stabilator_ac``, ``fin_ac``), moment about that point (section pitching moment about the
+  the CG). Surfaces: force at the surface's aerodynamic centre (the MJCF site each entry of
+  the force data's ``surfaces`` names; the AH-64A's ``wing_ac``, ``stabilator_ac``,
+  ``fin_ac``), moment about that point (section pitching moment about the
   quarter chord, i.e. about the site). Download: force at the download centroid below the hub.
 
 Models (each documented in its kernel)

@@ -224,8 +224,8 @@ class Flight:
         m = self.model
         self.wrench_args = (d.qpos, d.qvel, vk.root_qpos, vk.root_dof, self.wind,
                             m.state, m.controls, m.geometry, m.p_main, m.p_tail, m.p_fus,
-                            m.p_dl, m.p_wing, m.p_stab, m.p_fin, m.p_sched, m.p_wake, m.p_tf,
-                            m.scratch, m.out, vk.force_body, vk.moment_body)
+                            m.p_dl, m.p_surf, m.p_wake, m.p_tf, m.scratch, m.out,
+                            m.surface_out, vk.force_body, vk.moment_body)
         self.ctl = CONTROLS.zeros()
         self.obs = OBSERVATION.zeros()
         self.out = m.out

@@ -41,13 +41,15 @@ What acts where
   that the tail-rotor flow puts on the fin, so adding that flow to the fin would count it twice.
   The wake factor at the fin is reported (``OUT_TR_FIN_WAKE``) for information.
 - Fuselage (ADS-10 form) at the CG, free stream only; download of the main-rotor wake on the
-  fuselage and stub wings along ``-z_shaft`` at the download centroid below the hub; wing at
-  ``wing_ac``, free stream (its wake load is part of the download); stabilator at
-  ``stabilator_ac`` and fin at ``fin_ac``, free stream plus the main-rotor wake from the
-  skewed-cylinder model. The wake skews away from the hub-plane velocity (so sideslip turns the
-  wake sideways); the stabilator incidence follows the airspeed schedule with the calibrated
-  airspeed ``TAS sqrt(rho/rho0)``.
-- Wing and stabilator lift feel the runway (ground influence) through their height above it.
+  fuselage and stub wings along ``-z_shaft`` at the download centroid below the hub.
+- Lifting surfaces: the data file's ``surfaces`` mapping, any number of them (none included),
+  each at the MJCF site it names (:class:`mjroll.surfaces.LiftingSurface`). A surface
+  ``in_main_rotor_wake`` sees the free stream plus the main-rotor wake from the
+  skewed-cylinder model (the AH-64A's stabilator and fin); one that is not sees the free
+  stream only (its stub wing: its wake load is part of the download). The wake skews away from
+  the hub-plane velocity (so sideslip turns the wake sideways); a surface with a ``schedule``
+  adds the incidence scheduled on the calibrated airspeed ``TAS sqrt(rho/rho0)``; a surface
+  with ``ground_effect`` feels the runway through its height above it.
 
 Symbols: theta (blade pitch), A1/B1 (cyclic), v_i (induced velocity), chi (wake skew),
 K_G (ground-effect factor), S (body->shaft rotation), r (site position from the CG).
@@ -66,10 +68,13 @@ import numpy as np
 from mjroll._jit import njit
 from mjroll.frames import rotation_entries
 from mjroll.aero import (
-    DL_DEPTH, DL_OUT_FORCE, DL_OUT_SIZE, FUS_OUT_SIZE, SF_OUT_ALPHA, SF_OUT_SIZE,
-    WK_OUT_SIZE, WK_OUT_VZ, DownloadParams, FuselageParams, StabilatorScheduleParams,
-    SurfaceParams, WakeParams, download_force, fuselage_force, stabilator_incidence,
-    surface_force, wake_velocity,
+    DL_DEPTH, DL_OUT_FORCE, DL_OUT_SIZE, FUS_OUT_SIZE, DownloadParams, FuselageParams,
+    download_force, fuselage_force,
+)
+from mjroll.surfaces import (
+    SCH_NPARAM, SF_OUT_ALPHA, SF_OUT_SIZE, WK_OUT_SIZE, WK_OUT_VZ, LiftingSurface,
+    StabilatorScheduleParams, SurfaceParams, WakeParams, stabilator_incidence, surface_force,
+    wake_velocity,
 )
 from mjroll.engine import EngineParams
 from mjroll.rotor import (
@@ -87,18 +92,22 @@ RHO0 = 1.225  # [kg/m^3] ISA sea-level density (calibrated airspeed)
 # Declared in mjroll.layout (each field's unit and meaning is there): the state ST_* (CG
 # velocity relative to the air and body rates in body axes, CG height, world z of the body
 # axes, density, rotor speeds, inflow warm starts), the controls CT_*, the geometry G_* (hub
-# positions and body->shaft rotations, surface points), the tail-rotor/fin parameters TF_* and
-# the outputs OUT_* (total force and moment, rotor powers, thrust, inflow, flapping, download,
-# surface loads).
-from mjroll.layout import FORCE_CONTROLS, FORCE_GEOMETRY, FORCE_OUT, FORCE_STATE, TAIL_FIN  # noqa: E402
+# positions and body->shaft rotations), the tail-rotor/fin parameters TF_*, the outputs OUT_*
+# (total force and moment, rotor powers, thrust, inflow, flapping, download), and one row per
+# lifting surface in and out (SURFACE: SF_*, SURFACE_OUT: SO_*).
+from mjroll.layout import (  # noqa: E402
+    FORCE_CONTROLS, FORCE_GEOMETRY, FORCE_OUT, FORCE_STATE, SURFACE, SURFACE_OUT, TAIL_FIN,
+)
 
 globals().update(FORCE_STATE.constants())
+globals().update(SURFACE.constants())
+globals().update(SURFACE_OUT.constants())
 globals().update(FORCE_CONTROLS.constants())
 globals().update(FORCE_GEOMETRY.constants())
 globals().update(TAIL_FIN.constants())
 globals().update(FORCE_OUT.constants())
 
-SCRATCH_SIZE = 2 * OUT_SIZE + FUS_OUT_SIZE + DL_OUT_SIZE + 3 * SF_OUT_SIZE + 2 * WK_OUT_SIZE
+SCRATCH_SIZE = 2 * OUT_SIZE + FUS_OUT_SIZE + DL_OUT_SIZE + SF_OUT_SIZE + WK_OUT_SIZE
 
 
 @njit
@@ -146,8 +155,8 @@ def _add(out, rx, ry, rz, fx, fy, fz, mx, my, mz):
 
 
 @njit(cache=True)
-def vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing, p_stab, p_fin, p_sched,
-                   p_wake, p_tf, scratch, out):
+def vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_surf, p_wake, p_tf, scratch, out,
+                   sout):
     """Total rotor + airframe wrench on the fuselage for one step; writes ``out`` in place.
 
     Parameters
@@ -161,14 +170,20 @@ def vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing, p_stab, p_
         Geometry (see G_*).
     p_main, p_tail : float64[P_SIZE]
         Rotor parameters (``RotorParams.to_array()``).
-    p_fus, p_dl, p_wing, p_stab, p_fin, p_sched, p_wake : float64 arrays
-        Airframe parameter arrays of :mod:`mjroll.aero`.
+    p_fus, p_dl, p_wake : float64 arrays
+        Fuselage, download and wake parameter arrays (:mod:`mjroll.aero`,
+        :mod:`mjroll.surfaces`).
+    p_surf : float64[n_surfaces, SF_SIZE]
+        One :data:`mjroll.layout.SURFACE` row per lifting surface (``LiftingSurface.row``);
+        any number of rows, none included.
     p_tf : float64[TF_SIZE]
         Tail-rotor / fin interaction parameters.
     scratch : float64[SCRATCH_SIZE]
         Work space.
     out : float64[OUT_SIZE_TOTAL]
         Force and moment (body, about the CG) and diagnostics (see OUT_*).
+    sout : float64[n_surfaces, SO_SIZE]
+        Each surface's loads at its aerodynamic centre and its angles (see SO_*).
     """
     for i in range(OUT_SIZE_TOTAL):
         out[i] = 0.0
@@ -177,17 +192,13 @@ def vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing, p_stab, p_
     o_t = o_m + OUT_SIZE
     o_f = o_t + OUT_SIZE
     o_d = o_f + FUS_OUT_SIZE
-    o_w = o_d + DL_OUT_SIZE
-    o_s = o_w + SF_OUT_SIZE
-    o_n = o_s + SF_OUT_SIZE
-    o_k = o_n + SF_OUT_SIZE
+    o_s = o_d + DL_OUT_SIZE
+    o_k = o_s + SF_OUT_SIZE
     rm = scratch[o_m:o_t]
     rt = scratch[o_t:o_f]
     fo = scratch[o_f:o_d]
-    do = scratch[o_d:o_w]
-    wo = scratch[o_w:o_s]
-    so = scratch[o_s:o_n]
-    no = scratch[o_n:o_k]
+    do = scratch[o_d:o_s]
+    so = scratch[o_s:o_k]
     ko = scratch[o_k:o_k + WK_OUT_SIZE]
 
     # ---------------------------------------------------------------- main rotor
@@ -255,32 +266,34 @@ def vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing, p_stab, p_
     _add(out, 0.0, 0.0, 0.0, fo[0], fo[1], fo[2], fo[3], fo[4], fo[5])
     airspeed = math.sqrt(ux * ux + uy * uy + uz * uz)
 
-    # ---------------------------------------------------------------- wing (free stream)
-    wx, wy, wz = geo[G_WING], geo[G_WING + 1], geo[G_WING + 2]
-    vx, vy, vz = _point_air_velocity(st, wx, wy, wz)
-    surface_force(-vx, -vy, -vz, rho, _height(st, wx, wy, wz), 0.0, p_wing, wo)
-    _add(out, wx, wy, wz, wo[0], wo[1], wo[2], wo[3], wo[4], wo[5])
-
-    # ---------------------------------------------------------------- stabilator (+ wake)
-    sx, sy, sz = geo[G_STAB], geo[G_STAB + 1], geo[G_STAB + 2]
-    px, py, pz = _rot_to_shaft(geo, G_S_MAIN, sx - hx, sy - hy, sz - hz)
-    wake_velocity(cw * px + sw * py, -sw * px + cw * py, pz, chi, v_i, radius, p_wake, ko)
-    v_wake_s = ko[WK_OUT_VZ]
-    ax, ay, az = _rot_to_body(geo, G_S_MAIN, 0.0, 0.0, v_wake_s)
-    vx, vy, vz = _point_air_velocity(st, sx, sy, sz)
-    incidence = stabilator_incidence(airspeed * math.sqrt(rho / RHO0), p_sched)
-    surface_force(ax - vx, ay - vy, az - vz, rho, _height(st, sx, sy, sz), incidence, p_stab, so)
-    _add(out, sx, sy, sz, so[0], so[1], so[2], so[3], so[4], so[5])
-
-    # ---------------------------------------------------------------- fin (+ wake)
-    nx, ny, nz = geo[G_FIN], geo[G_FIN + 1], geo[G_FIN + 2]
-    px, py, pz = _rot_to_shaft(geo, G_S_MAIN, nx - hx, ny - hy, nz - hz)
-    wake_velocity(cw * px + sw * py, -sw * px + cw * py, pz, chi, v_i, radius, p_wake, ko)
-    v_wake_f = ko[WK_OUT_VZ]
-    ax, ay, az = _rot_to_body(geo, G_S_MAIN, 0.0, 0.0, v_wake_f)
-    vx, vy, vz = _point_air_velocity(st, nx, ny, nz)
-    surface_force(ax - vx, ay - vy, az - vz, rho, 1e9, 0.0, p_fin, no)
-    _add(out, nx, ny, nz, no[0], no[1], no[2], no[3], no[4], no[5])
+    # ---------------------------------------------------------------- lifting surfaces
+    # each at its aerodynamic centre, in the data file's order; free stream, plus the
+    # main-rotor wake for a surface in it, plus its scheduled incidence if it has one
+    cas = airspeed * math.sqrt(rho / RHO0)
+    for i in range(p_surf.shape[0]):
+        row = p_surf[i]
+        sx, sy, sz = row[SF_POSITION], row[SF_POSITION + 1], row[SF_POSITION + 2]
+        vx, vy, vz = _point_air_velocity(st, sx, sy, sz)
+        incidence = 0.0
+        if row[SF_SCHEDULED] > 0.5:
+            incidence = stabilator_incidence(cas, row[SF_SCHEDULE:SF_SCHEDULE + SCH_NPARAM])
+        v_wake = 0.0
+        if row[SF_IN_WAKE] > 0.5:
+            px, py, pz = _rot_to_shaft(geo, G_S_MAIN, sx - hx, sy - hy, sz - hz)
+            wake_velocity(cw * px + sw * py, -sw * px + cw * py, pz, chi, v_i, radius, p_wake,
+                          ko)
+            v_wake = ko[WK_OUT_VZ]
+            ax, ay, az = _rot_to_body(geo, G_S_MAIN, 0.0, 0.0, v_wake)
+            surface_force(ax - vx, ay - vy, az - vz, rho, _height(st, sx, sy, sz), incidence,
+                          row, so)
+        else:
+            surface_force(-vx, -vy, -vz, rho, _height(st, sx, sy, sz), incidence, row, so)
+        _add(out, sx, sy, sz, so[0], so[1], so[2], so[3], so[4], so[5])
+        for k in range(6):
+            sout[i, SO_FORCE + k] = so[k]
+        sout[i, SO_ALPHA] = so[SF_OUT_ALPHA]
+        sout[i, SO_INCIDENCE] = incidence
+        sout[i, SO_WAKE] = v_wake
 
     # ---------------------------------------------------------------- diagnostics
     out[OUT_MAIN_POWER] = rm[OUT_POWER]
@@ -298,21 +311,14 @@ def vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing, p_stab, p_
     out[OUT_TAIL_VI] = rt[OUT_VI]
     out[OUT_DOWNLOAD] = do[DL_OUT_FORCE]
     out[OUT_FUS_DRAG_X] = fo[0]
-    out[OUT_WING_LIFT_Z] = wo[2]
-    out[OUT_STAB_Z] = so[2]
-    out[OUT_FIN_Y] = no[1]
-    out[OUT_STAB_INCIDENCE] = incidence
-    out[OUT_STAB_ALPHA] = so[SF_OUT_ALPHA]
-    out[OUT_STAB_WAKE] = v_wake_s
-    out[OUT_FIN_WAKE] = v_wake_f
     out[OUT_TR_FIN_WAKE] = fin_wake
     out[OUT_HUB_HEIGHT] = hub_h
     out[OUT_AIRSPEED] = airspeed
 
 
 @njit(cache=True)
-def flight_wrench(qpos, qvel, rq, rv, wind, st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing,
-                  p_stab, p_fin, p_sched, p_wake, p_tf, scratch, out, force_acc, moment_acc):
+def flight_wrench(qpos, qvel, rq, rv, wind, st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_surf,
+                  p_wake, p_tf, scratch, out, sout, force_acc, moment_acc):
     """One step of the force model straight from MuJoCo's ``qpos``/``qvel``.
 
     Fills ``st`` (body-axis velocity relative to the air ``R^T (v - wind)``, body rates, CG
@@ -335,8 +341,8 @@ def flight_wrench(qpos, qvel, rq, rv, wind, st, ctl, geo, p_main, p_tail, p_fus,
     st[ST_R20] = r20
     st[ST_R21] = r21
     st[ST_R22] = r22
-    vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_wing, p_stab, p_fin, p_sched,
-                   p_wake, p_tf, scratch, out)
+    vehicle_wrench(st, ctl, geo, p_main, p_tail, p_fus, p_dl, p_surf, p_wake, p_tf, scratch, out,
+                   sout)
     for i in range(3):
         force_acc[i] += out[OUT_FORCE + i]
         moment_acc[i] += out[OUT_MOMENT + i]
@@ -348,8 +354,9 @@ class AircraftDataError(InputDataError):
 
 
 _SECTIONS = ("main_rotor", "tail_rotor", "tail_rotor_fin_interaction", "fuselage", "download",
-             "wing", "stabilator", "fin", "wake", "ground_effect_surfaces", "engine", "drive")
-"""The sections of a force data file (each required, no other allowed)."""
+             "surfaces", "wake", "ground_effect_surfaces", "engine", "drive")
+"""The sections of a force data file (each required, no other allowed; ``surfaces`` may be an
+empty mapping)."""
 
 
 # Documentation-only keys: kept in the file for the reader; checked elsewhere (the shaft tilt
@@ -360,11 +367,16 @@ _INFO_KEYS = {
     "tail_rotor": {"cant_rad", "rotation"},
 }
 _GRADES = {"A", "B", "C", "E"}
-# The surface ground-influence model of mjroll.aero (the only one there is) and the surface
-# kinds the force model assembles: the fin is its vertical surface, the wing and the
-# stabilator its horizontal ones.
+# The surface ground-influence model of mjroll.surfaces (the only one there is), and the keys of
+# a surface entry that are not aerodynamic parameters (SurfaceParams).
 _SURFACE_GROUND_MODEL = "wieselsberger_helmbold"
-_SURFACE_VERTICAL = {"wing": False, "stabilator": False, "fin": True}
+_SURFACE_KEYS = {
+    "site": "the MJCF site (on the fuselage body) at its aerodynamic centre",
+    "in_main_rotor_wake": "true when the main-rotor wake adds to its relative wind, false when "
+                          "its wake load is in the download",
+    "schedule": "optional: an airspeed schedule of its incidence (speed_1_kt, incidence_1_deg, "
+                "... speed_3_kt, incidence_3_deg)",
+}
 
 
 @dataclass(frozen=True)
@@ -424,10 +436,7 @@ class AircraftData:
     tail_rotor: RotorParams
     fuselage: FuselageParams
     download: DownloadParams
-    wing: SurfaceParams
-    stabilator: SurfaceParams
-    fin: SurfaceParams
-    schedule: StabilatorScheduleParams
+    surfaces: dict          # name -> mjroll.surfaces.LiftingSurface, in the file's order
     wake: WakeParams
     tail_fin: TailFinParams
     engine: EngineParams
@@ -543,8 +552,9 @@ def _fields_from(path, sec, section, cls, provenance, skip=()):
                 raise AircraftDataError(
                     f"{path}: {section}.{key} is not a known parameter: the unit suffix does "
                     f"not fit {f.name} ({f.metadata['doc']}); allowed: {', '.join(accepted)}")
-            allowed = [data_key(f) for f in fields(cls)] + sorted(info)
-            close = difflib.get_close_matches(str(key), list(keys) + sorted(info), n=1)
+            allowed = [data_key(f) for f in fields(cls)] + sorted(info) + list(skip)
+            close = difflib.get_close_matches(str(key), list(keys) + sorted(info) + list(skip),
+                                              n=1)
             hint = f"did you mean '{close[0]}'? " if close else ""
             raise AircraftDataError(
                 f"{path}: {section}.{key} is not a known parameter; {hint}allowed: "
@@ -566,27 +576,72 @@ def _fields_from(path, sec, section, cls, provenance, skip=()):
         raise AircraftDataError(f"{path}: section '{section}': {exc}") from None
 
 
-def _surface(path, raw, name, prov, skip=()):
-    surface = _fields_from(path, _section(raw, name, path), name, SurfaceParams, prov, skip)
-    if surface.vertical != _SURFACE_VERTICAL[name]:
-        want = "true" if _SURFACE_VERTICAL[name] else "false"
-        raise AircraftDataError(
-            f"{path}: {name}.vertical: value {surface.vertical!r}; allowed: {want} (the force "
-            f"model assembles the {name} as a {'vertical' if want == 'true' else 'horizontal'} "
-            "surface)")
-    return surface
+def _surfaces(path, raw, prov) -> dict:
+    """The ``surfaces`` mapping: name -> :class:`mjroll.surfaces.LiftingSurface`, in order.
+
+    Each entry holds the :class:`SurfaceParams` fields, ``site``, ``in_main_rotor_wake`` and
+    optionally ``schedule``; any other key is refused (file, key, value, allowed)."""
+    sec = _section(raw, "surfaces", path)
+    out = {}
+    for name, entry in sec.items():
+        where = f"surfaces.{name}"
+        if not isinstance(name, str) or not name.isidentifier():
+            raise AircraftDataError(file=path, key=where, value=name,
+                                    allowed="a surface name of letters, digits and _")
+        if not isinstance(entry, dict):
+            raise AircraftDataError(file=path, key=where, value=entry,
+                                    allowed="a mapping of the surface's parameters")
+        params = _fields_from(path, entry, where, SurfaceParams, prov, skip=tuple(_SURFACE_KEYS))
+        for key in ("site", "in_main_rotor_wake"):
+            if key not in entry:
+                raise AircraftDataError(f"{path}: {where}.{key} is missing: "
+                                        f"{_SURFACE_KEYS[key]}; every parameter must be in "
+                                        "the data file (the code supplies no default)")
+        site = _entry_value(path, where, "site", entry["site"], prov)
+        if not isinstance(site, str) or not site:
+            raise AircraftDataError(file=path, key=f"{where}.site", value=site,
+                                    allowed="the name of an MJCF site")
+        in_wake = _entry_value(path, where, "in_main_rotor_wake", entry["in_main_rotor_wake"],
+                               prov)
+        if not isinstance(in_wake, bool):
+            raise AircraftDataError(file=path, key=f"{where}.in_main_rotor_wake",
+                                    value=in_wake, allowed="true or false")
+        schedule = None
+        if "schedule" in entry:
+            if not isinstance(entry["schedule"], dict):
+                raise AircraftDataError(file=path, key=f"{where}.schedule",
+                                        value=entry["schedule"], allowed=_SURFACE_KEYS["schedule"])
+            schedule = _fields_from(path, entry["schedule"], f"{where}.schedule",
+                                    StabilatorScheduleParams, prov)
+        out[name] = LiftingSurface(name, site, params, in_wake, schedule)
+    return out
 
 
-def _check_surface_ground_effect(path, raw, surfaces, prov):
-    """The documentation section ``ground_effect_surfaces`` must agree with the surfaces."""
+def check_surface_sites(data, sites, source=None) -> None:
+    """Refuse a surface whose ``site`` is not among ``sites`` (the site names of the vehicle's
+    MJCF; of its fuselage body when the caller knows the bodies): one line naming the data
+    file, ``surfaces.<name>.site``, the value and the sites there are."""
+    for name, surface in data.surfaces.items():
+        if surface.site not in sites:
+            close = difflib.get_close_matches(surface.site, sorted(sites), n=1)
+            hint = f"did you mean '{close[0]}'? " if close else ""
+            raise AircraftDataError(
+                file=data.source, key=f"surfaces.{name}.site", value=surface.site,
+                allowed=f"{hint}a site of the fuselage body in "
+                        f"{source or 'the MJCF'}: {', '.join(sorted(sites))}")
+
+
+def _check_surface_ground_effect(path, raw, prov):
+    """The section ``ground_effect_surfaces`` names the surface ground-influence model (each
+    surface says whether it feels the ground: its ``ground_effect``)."""
     name = "ground_effect_surfaces"
     sec = _section(raw, name, path)
-    what = {"model": f"the surface ground-influence model ({_SURFACE_GROUND_MODEL})",
-            "applies_to": "the list of surfaces whose lift feels the ground"}
+    what = {"model": f"the surface ground-influence model ({_SURFACE_GROUND_MODEL})"}
     for key, entry in sec.items():
         if key not in what:
             raise AircraftDataError(f"{path}: {name}.{key} is not a known key; allowed: "
-                                    f"{', '.join(what)}")
+                                    f"{', '.join(what)} (each surface's ground_effect says "
+                                    "whether its lift feels the ground)")
         _entry_value(path, name, key, entry, prov)
     missing = [key for key in what if key not in sec]
     if missing:
@@ -595,12 +650,6 @@ def _check_surface_ground_effect(path, raw, surfaces, prov):
     if model != _SURFACE_GROUND_MODEL:
         raise AircraftDataError(f"{path}: {name}.model: value {model!r}; allowed: "
                                 f"{_SURFACE_GROUND_MODEL}")
-    applies = sec["applies_to"]["value"]
-    want = sorted(k for k, s in surfaces.items() if s.ground_effect)
-    if not isinstance(applies, list) or sorted(map(str, applies)) != want:
-        raise AircraftDataError(
-            f"{path}: {name}.applies_to: value {applies!r}; allowed: {want} (the surfaces "
-            "whose ground_effect is true)")
 
 
 def load_aircraft_data(path=None) -> AircraftData:
@@ -648,19 +697,13 @@ def _load_aircraft_data(name: str, mtime_ns: int, size: int) -> AircraftData:
     tail = params("tail_rotor", RotorParams)
     fus = params("fuselage", FuselageParams)
     dl = params("download", DownloadParams)
-    wing = _surface(path, raw, "wing", prov)
-    stab = _surface(path, raw, "stabilator", prov, skip=("schedule",))
-    sched_sec = _section(raw, "stabilator", path).get("schedule")
-    if not isinstance(sched_sec, dict):
-        raise AircraftDataError(f"{path}: stabilator.schedule is missing or not a mapping")
-    sched = _fields_from(path, sched_sec, "stabilator.schedule", StabilatorScheduleParams, prov)
-    fin = _surface(path, raw, "fin", prov)
-    _check_surface_ground_effect(path, raw, {"wing": wing, "stabilator": stab, "fin": fin}, prov)
+    surfaces = _surfaces(path, raw, prov)
+    _check_surface_ground_effect(path, raw, prov)
     wake = params("wake", WakeParams)
     tail_fin = params("tail_rotor_fin_interaction", TailFinParams)
     engine = params("engine", EngineParams)
     drive = params("drive", DriveParams)
-    return AircraftData(main, tail, fus, dl, wing, stab, fin, sched, wake, tail_fin, engine,
+    return AircraftData(main, tail, fus, dl, surfaces, wake, tail_fin, engine,
                         drive=drive, source=str(path), provenance=prov)
 
 
@@ -674,9 +717,12 @@ class ForceModel:
         Force-model parameters.
     geometry : dict
         Body-frame geometry from the MJCF: ``main_hub`` (3,), ``main_shaft`` (3, 3)
-        body->shaft rotation, ``tail_hub``, ``tail_shaft``, ``wing``, ``stabilator``, ``fin``.
+        body->shaft rotation, ``tail_hub``, ``tail_shaft``, and ``sites``, the body-frame
+        position of every site of the fuselage body by name (each lifting surface of ``data``
+        acts at the site it names; a missing one is an :class:`AircraftDataError`).
 
-    Write ``state`` and ``controls`` (see ST_*, CT_*), call :meth:`evaluate`, read ``out``.
+    Write ``state`` and ``controls`` (see ST_*, CT_*), call :meth:`evaluate`, read ``out``
+    and, per lifting surface, ``surface_out`` (rows in the order of ``surface_names``).
     """
 
     def __init__(self, data: AircraftData, geometry: dict):
@@ -685,10 +731,13 @@ class ForceModel:
         self.p_tail = data.tail_rotor.to_array()
         self.p_fus = data.fuselage.to_array()
         self.p_dl = data.download.to_array()
-        self.p_wing = data.wing.to_array()
-        self.p_stab = data.stabilator.to_array()
-        self.p_fin = data.fin.to_array()
-        self.p_sched = data.schedule.to_array()
+        sites = geometry["sites"]
+        check_surface_sites(data, sites, source=geometry.get("mjcf"))
+        self.surface_names = tuple(data.surfaces)
+        self.p_surf = SURFACE.zeros(len(self.surface_names))
+        for i, surface in enumerate(data.surfaces.values()):
+            self.p_surf[i] = surface.row(sites[surface.site])
+        self.surface_out = SURFACE_OUT.zeros(len(self.surface_names))
         self.p_wake = data.wake.to_array()
         tf = data.tail_fin
         self.p_tf = TAIL_FIN.zeros()
@@ -705,9 +754,6 @@ class ForceModel:
         g[G_S_MAIN:G_S_MAIN + 9] = np.asarray(geometry["main_shaft"], float).reshape(9)
         g[G_HUB_TAIL:G_HUB_TAIL + 3] = geometry["tail_hub"]
         g[G_S_TAIL:G_S_TAIL + 9] = np.asarray(geometry["tail_shaft"], float).reshape(9)
-        g[G_WING:G_WING + 3] = geometry["wing"]
-        g[G_STAB:G_STAB + 3] = geometry["stabilator"]
-        g[G_FIN:G_FIN + 3] = geometry["fin"]
         self.geometry = g
         self.state = FORCE_STATE.zeros()
         self.state[ST_R22] = 1.0
@@ -718,8 +764,8 @@ class ForceModel:
         self.scratch = np.zeros(SCRATCH_SIZE)
         self.out = FORCE_OUT.zeros()
         self._args = (self.state, self.controls, self.geometry, self.p_main, self.p_tail,
-                      self.p_fus, self.p_dl, self.p_wing, self.p_stab, self.p_fin, self.p_sched,
-                      self.p_wake, self.p_tf, self.scratch, self.out)
+                      self.p_fus, self.p_dl, self.p_surf, self.p_wake, self.p_tf, self.scratch,
+                      self.out, self.surface_out)
 
     def evaluate(self) -> np.ndarray:
         """Run the kernel on the current ``state`` and ``controls``; returns ``out``."""

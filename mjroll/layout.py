@@ -259,8 +259,45 @@ FORCE_CONTROLS = Layout("force-model controls", (
 FORCE_GEOMETRY = Layout("force-model geometry", (
     ("hub_main", 3), ("s_main", 9),   # main hub position, body [m]; body->shaft rows
     ("hub_tail", 3), ("s_tail", 9),
-    ("wing", 3), ("stab", 3), ("fin", 3),   # wing_ac, stabilator_ac, fin_ac [m]
 ), prefix="G_", size_const="G_SIZE")
+"""The rotors' geometry; each lifting surface carries its own point in its :data:`SURFACE` row."""
+
+SURFACE = Layout("lifting-surface row", (
+    # the aerodynamic parameters (mjroll.surfaces.SurfaceParams.to_array, read by
+    # surface_force): the first SF_NPARAM entries
+    "area",                   # [m^2]
+    "span",                   # [m]
+    "chord",                  # mean chord S/b [m]
+    "lift_slope",             # finite-surface lift slope a (Helmbold), free air [1/rad]
+    "tau",                    # a_0 / (pi e AR) [-]
+    "k_induced",              # 1 / (pi e AR) [-]
+    "alpha0",                 # zero-lift angle [rad]
+    "stall_pos",              # positive stall angle (C_L peak), chord axis [rad]
+    "stall_neg",              # negative stall angle (C_L trough), chord axis, < 0 [rad]
+    "round",                  # width of the parabolic round-off below stall [rad]
+    "blend",                  # width of the post-stall blend to the flat plate [rad]
+    "cd0",                    # [-]
+    "cd90",                   # flat-plate normal-force coefficient [-]
+    "incidence",              # rigging incidence, leading edge up (horiz.) / left (vert.) [rad]
+    "vertical",               # 0: horizontal surface (section x-z), 1: vertical (section x-y)
+    "ground",                 # 1: apply the ground influence to the lift, 0: not
+    # how the force model assembles it (mjroll.forces.vehicle_wrench)
+    "in_wake",                # 1: the main-rotor wake adds to its relative wind
+    "scheduled",              # 1: its incidence follows the airspeed schedule below
+    ("schedule", 6),          # (V1, I1, V2, I2, V3, I3) [m/s, rad] (mjroll.surfaces SCH_*)
+    ("position", 3),          # its aerodynamic centre (an MJCF site), body [m]
+), prefix="SF_", size_const="SF_SIZE")
+"""One row per lifting surface of the vehicle data (``forces.yaml`` ``surfaces``), in the
+file's order: the force kernel loops over the rows present (none, for a vehicle without any)."""
+
+SURFACE_OUT = Layout("lifting-surface outputs", (
+    ("force", 3),             # force at the aerodynamic centre, body [N]
+    ("moment", 3),            # moment about the aerodynamic centre, body [N m]
+    "alpha",                  # section angle of attack incl. incidence [rad]
+    "incidence",              # scheduled incidence added to the rigging incidence [rad]
+    "wake",                   # main-rotor wake velocity at the surface, shaft z [m/s]
+), prefix="SO_", size_const="SO_SIZE")
+"""One row per lifting surface: what :func:`mjroll.forces.vehicle_wrench` computed for it."""
 
 TAIL_FIN = Layout("tail-rotor/fin parameters", (
     "fin_area",               # fin area blocked by the tail rotor [m^2]
@@ -287,13 +324,7 @@ FORCE_OUT = Layout("force-model outputs", (
     "tail_vi",                # [m/s]
     "download",               # [N], positive down the shaft
     "fus_drag_x",             # fuselage force x, body [N]
-    "wing_lift_z",            # wing force z, body [N]
-    "stab_z",                 # stabilator force z, body [N]
-    "fin_y",                  # fin force y, body [N]
-    "stab_incidence",         # scheduled stabilator incidence [rad]
-    "stab_alpha",             # stabilator angle of attack [rad]
-    "stab_wake",              # main-rotor wake velocity at the stabilator, shaft z [m/s]
-    "fin_wake",               # main-rotor wake velocity at the fin, shaft z [m/s]
+    # (each lifting surface's loads: its SURFACE_OUT row)
     "tr_fin_wake",            # tail-rotor flow factor at the fin (information) [-]
     "hub_height",             # main hub height above the runway [m]
     ("main_moment", 3),       # main-rotor hub moment, body [N m] (hinge offset etc.)
@@ -477,7 +508,8 @@ H_FLIGHT = HISTORY.offset("tas")
 """First flight channel of the history row."""
 
 __all__ = ["Field", "Layout", "OBSERVATION", "COMMAND", "CONTROLS", "FORCE_STATE",
-           "FORCE_CONTROLS", "FORCE_GEOMETRY", "TAIL_FIN", "FORCE_OUT", "ENGINE_PARAMS",
+           "FORCE_CONTROLS", "FORCE_GEOMETRY", "SURFACE", "SURFACE_OUT", "TAIL_FIN", "FORCE_OUT",
+           "ENGINE_PARAMS",
            "ENGINE_STATE", "FLIGHT_PARAMS", "FLIGHT_STATE", "FLIGHT_INDEX", "PLAN",
            "EVENT_RECORD", "EVENT_NAMES", "PHASE_STATE", "LOOP_INTS", "LOOP_FLOATS",
            "CHECK_LIMITS", "CHECK_STATE", "STRUT_PARAMS", "GEAR_INDEX", "GEAR_GEOMETRY",

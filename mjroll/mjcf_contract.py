@@ -29,8 +29,9 @@ REQUIRED_NAMES: dict[str, tuple[str, ...]] = {
     "body": ("fuselage", "main_wheel_left", "main_wheel_right", "tail_wheel"),
     "joint": ("root", "main_wheel_left", "main_wheel_right", "tail_wheel", "main_arm_left",
               "main_arm_right", "tail_arm"),
-    "site": ("cg", "main_rotor_hub", "tail_rotor_hub", "wing_ac", "stabilator_ac", "fin_ac",
-             "fuselage_ref") + tuple(f"wheel_{w}" for w in _WHEELS)
+    # (a lifting surface's site is required by its force data: forces.yaml surfaces.<name>.site,
+    # checked by mjroll.vehicle_check and mjroll.forces.ForceModel)
+    "site": ("cg", "main_rotor_hub", "tail_rotor_hub", "fuselage_ref") + tuple(f"wheel_{w}" for w in _WHEELS)
             + tuple(f"strut_top_{w}" for w in _WHEELS)
             + tuple(f"strut_bottom_{w}" for w in _WHEELS),
     "geom": tuple(f"tire_{w}" for w in _WHEELS) + ("belly", "boom", "runway"),

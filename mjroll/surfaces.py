@@ -1,5 +1,12 @@
 """Lifting surfaces (stub wing, stabilator, fin, ...) and the main-rotor wake at the tail.
 
+A vehicle's lifting surfaces are data: the ``surfaces`` mapping of its ``forces.yaml``, one
+entry per surface (any number, none included), each a :class:`LiftingSurface`: its
+aerodynamics (:class:`SurfaceParams`), the MJCF site of its aerodynamic centre, whether the
+main-rotor wake reaches it, and an optional airspeed schedule of its incidence
+(:class:`StabilatorScheduleParams`). The force kernel (:func:`mjroll.forces.vehicle_wrench`)
+loops over their packed rows (:data:`mjroll.layout.SURFACE`).
+
 Split from :mod:`mjroll.aero` (which keeps the fuselage and the download and re-exports the
 names defined here, so ``mjroll.aero.surface_force`` still works). The model descriptions,
 assumptions and references of both modules are in :mod:`mjroll.aero`'s docstring (models 3-6:
@@ -26,24 +33,14 @@ from mjroll.units import DEG, KT
 # Output layout shared by every force kernel: force then moment, body axes (download: shaft).
 FX, FY, FZ, MX, MY, MZ = 0, 1, 2, 3, 4, 5
 
-# Lifting-surface parameter indices (see SurfaceParams.to_array, which derives some of them).
-SF_AREA = 0           # [m^2]
-SF_SPAN = 1           # [m]
-SF_CHORD = 2          # mean chord S/b [m]
-SF_LIFT_SLOPE = 3     # finite-surface lift slope a (Helmbold), free air [1/rad]
-SF_TAU = 4            # a_0 / (pi e AR) [-]
-SF_K_INDUCED = 5      # 1 / (pi e AR) [-]
-SF_ALPHA0 = 6         # zero-lift angle [rad]
-SF_STALL_POS = 7      # positive stall angle (C_L peak), chord axis [rad]
-SF_STALL_NEG = 8      # negative stall angle (C_L trough), chord axis, < 0 [rad]
-SF_ROUND = 9          # width of the parabolic round-off below stall [rad]
-SF_BLEND = 10         # width of the post-stall blend to the flat plate [rad]
-SF_CD0 = 11           # [-]
-SF_CD90 = 12          # flat-plate normal-force coefficient [-]
-SF_INCIDENCE = 13     # rigging incidence, leading edge up (wing) / left (fin) [rad]
-SF_VERTICAL = 14      # 0: horizontal surface (section x-z), 1: vertical fin (section x-y)
-SF_GROUND = 15        # 1: apply ground influence (wing, stabilator), 0: not (fin)
-SF_NPARAM = 16
+# Lifting-surface row (declared in mjroll.layout.SURFACE): the aerodynamic parameters SF_AREA
+# .. SF_GROUND (SurfaceParams.to_array, the first SF_NPARAM entries, which surface_force reads),
+# then how the force model assembles the surface (SF_IN_WAKE, SF_SCHEDULED, SF_SCHEDULE,
+# SF_POSITION: LiftingSurface.row).
+from mjroll.layout import SURFACE  # noqa: E402
+
+globals().update(SURFACE.constants())
+SF_NPARAM = SURFACE.offset("in_wake")
 
 # Surface output indices (after FX..MZ).
 SF_OUT_ALPHA = 6      # section angle of attack incl. incidence [rad]
@@ -409,6 +406,46 @@ class WakeParams:
     def to_array(self) -> np.ndarray:
         return np.array([self.far_wake_ratio, self.growth_length_ratio, self.edge_width_ratio,
                          self.max_skew_angle], dtype=np.float64)
+
+
+@dataclass(frozen=True)
+class LiftingSurface:
+    """One lifting surface of a vehicle: an entry of ``forces.yaml`` ``surfaces``.
+
+    Attributes
+    ----------
+    name : str
+        The entry's key (``wing``, ``stabilator``, ``fin``); only for messages and outputs.
+    site : str
+        MJCF site (on the fuselage body) at its aerodynamic centre: the force acts there.
+    params : SurfaceParams
+        Its aerodynamics (horizontal or vertical, ground influence or not).
+    in_main_rotor_wake : bool
+        True when the main-rotor wake (skewed cylinder, :func:`wake_velocity`) adds to its
+        relative wind (a tail surface); False for a surface whose wake load is already in the
+        download (the AH-64A's stub wing: ``download.area_m2`` includes it).
+    schedule : StabilatorScheduleParams or None
+        Airspeed schedule of an incidence added to the rigging incidence (an all-moving
+        stabilator), or None for a fixed surface.
+    """
+
+    name: str
+    site: str
+    params: SurfaceParams
+    in_main_rotor_wake: bool
+    schedule: StabilatorScheduleParams | None = None
+
+    def row(self, position) -> np.ndarray:
+        """The packed :data:`mjroll.layout.SURFACE` row, the aerodynamic centre at
+        ``position`` (body axes, [m])."""
+        r = SURFACE.zeros()
+        r[:SF_NPARAM] = self.params.to_array()
+        r[SF_IN_WAKE] = 1.0 if self.in_main_rotor_wake else 0.0
+        if self.schedule is not None:
+            r[SF_SCHEDULED] = 1.0
+            r[SF_SCHEDULE:SF_SCHEDULE + SCH_NPARAM] = self.schedule.to_array()
+        r[SF_POSITION:SF_POSITION + 3] = position
+        return r
 
 
 # ---------------------------------------------------------------------------------------------

@@ -85,11 +85,10 @@ FUSELAGE_SITES = (
     "cg",
     "main_rotor_hub",
     "tail_rotor_hub",
-    "wing_ac",
-    "stabilator_ac",
-    "fin_ac",
     "fuselage_ref",
 )
+# (each lifting surface's site is named by the force data, forces.yaml surfaces.<name>.site:
+# force_geometry() gives every fuselage site, mjroll.forces.ForceModel picks its surfaces')
 
 ROLLING_SPEED_EPS = 0.05
 """[m/s] contact speed over which the rolling-resistance torque builds up (tanh width)."""
@@ -947,21 +946,24 @@ class Vehicle:
     def force_geometry(self) -> dict:
         """Body-frame geometry for :class:`mjroll.forces.ForceModel`, read from the MJCF sites.
 
-        ``main_hub``/``tail_hub``/``wing``/``stabilator``/``fin`` positions [m] and the
-        body->shaft rotations ``main_shaft``/``tail_shaft`` (the shaft frame is the hub
-        site's frame).
+        ``main_hub``/``tail_hub`` positions [m], the body->shaft rotations
+        ``main_shaft``/``tail_shaft`` (the shaft frame is the hub site's frame), and ``sites``:
+        the body-frame position [m] of every named site of the fuselage body (the lifting
+        surfaces act at the sites their force data names), and ``mjcf``, the MJCF's file name.
         """
         def shaft(name):
             return quat_to_matrix(self.site_quat_body[name]).T.copy()
+
+        m = self.model
 
         return {
             "main_hub": self.site_pos_body["main_rotor_hub"].copy(),
             "main_shaft": shaft("main_rotor_hub"),
             "tail_hub": self.site_pos_body["tail_rotor_hub"].copy(),
             "tail_shaft": shaft("tail_rotor_hub"),
-            "wing": self.site_pos_body["wing_ac"].copy(),
-            "stabilator": self.site_pos_body["stabilator_ac"].copy(),
-            "fin": self.site_pos_body["fin_ac"].copy(),
+            "sites": {m.site(i).name: m.site_pos[i].copy() for i in range(m.nsite)
+                      if m.site_bodyid[i] == self.fuselage_id and m.site(i).name},
+            "mjcf": self.spec.mjcf.name,   # for the message naming a missing site
         }
 
     def extended_gear(self) -> dict:

@@ -14,8 +14,9 @@ Layer 4 (beside the force models whose data it loads); never imports mujoco.
 from __future__ import annotations
 
 from mjroll.controllers.gains import load_gains
-from mjroll.forces import load_aircraft_data
+from mjroll.forces import check_surface_sites, load_aircraft_data
 from mjroll.gear import load_gear_data
+from mjroll.mjcf_contract import mjcf_names
 from mjroll.vehicles import VehicleSpec, vehicle_spec
 
 __all__ = ["check_scenario", "check_vehicle"]
@@ -23,13 +24,16 @@ __all__ = ["check_scenario", "check_vehicle"]
 
 def check_vehicle(name: str) -> VehicleSpec:
     """Load and check the whole vehicle ``name``: its manifest and MJCF names
-    (:func:`vehicle_spec`), its force data (:func:`mjroll.forces.load_aircraft_data`), its gear
+    (:func:`vehicle_spec`), its force data (:func:`mjroll.forces.load_aircraft_data`) and the
+    MJCF sites its lifting surfaces name (:func:`mjroll.forces.check_surface_sites`), its gear
     data (:func:`mjroll.gear.load_gear_data`) and the gains file of every pilot it lists
     (the paper pilot's with :func:`mjroll.controllers.gains.load_gains`). Raises the loader's
     :class:`mjroll.errors.InputDataError` subclass (one line) on the first problem; MuJoCo is
     not imported."""
     spec = vehicle_spec(name)
-    load_aircraft_data(spec.force_data)
+    data = load_aircraft_data(spec.force_data)
+    check_surface_sites(data, mjcf_names(spec.scene)["site"],
+                        source=f"{spec.mjcf.name} (scene {spec.scene.name})")
     load_gear_data(spec.gear_data)
     for pilot, path in spec.pilot_gains.items():
         if pilot == "paper":

@@ -98,60 +98,71 @@ download:
   depth_m: {value: 2.0, grade: E, source: "[DOSSIER] s2 (hub 2.07 m above CG)", why: "centroid of fuselage and wings near CG height"}
   half_length_m: {value: 4.0, grade: E, source: "estimate", why: "fore-aft half-length of the area under the disc; with depth 2 m the download starts to fade at chi ~59 deg and is zero at ~80 deg"}
 
-wing:
-  area_m2: {value: 6.0, grade: E, source: "[DOSSIER] s4", why: "geometric estimate 2 x (2.1 m x 1.4-1.6 m); game gives 6.8 m^2 (C)"}
-  span_m: {value: 5.23, grade: C, source: "[DOSSIER] s4 public dimension data"}
-  section_lift_slope_per_rad: {value: 5.655, grade: E, source: "[DOSSIER] s2", why: "0.9 x 2 pi thin-aerofoil value"}
-  span_efficiency: {value: 0.85, grade: E, source: "estimate", why: "stub wing with pylons and fuselage junction"}
-  zero_lift_angle_deg: {value: 0.0, grade: E, source: "estimate", why: "section unknown; taken symmetric"}
-  stall_angle_positive_deg: {value: 15.0, grade: E, source: "[DOSSIER] s9.6 (mscsim UH-60 stabilizer peak at 15 deg)", why: "moderate-AR surface"}
-  stall_angle_negative_deg: {value: -15.0, grade: E, source: "as above", why: "symmetric section"}
-  stall_rounding_deg: {value: 3.0, grade: E, source: "estimate", why: "round-off below the peak"}
-  post_stall_blend_deg: {value: 10.0, grade: E, source: "[PROUTY] form", why: "blend width to the flat plate"}
-  cd0: {value: 0.015, grade: E, source: "estimate", why: "thick stub wing; pylon and store drag are in f_e"}
-  cd90: {value: 1.2, grade: E, source: "[DOSSIER] s9.6; [VITERNA] 1.11 + 0.018 AR = 1.19", why: "flat-plate normal force"}
-  incidence_deg: {value: 5.0, grade: E, source: "[DOSSIER] s4, s11 gap 6", why: "not found; dossier recommends +5 deg (game shows ~5 deg, meaning unclear)"}
-  vertical: {value: false, grade: B, source: "[DOSSIER] s4 (stub wings: a horizontal surface, section plane x-z; dihedral not modelled)"}
-  ground_effect: {value: true, grade: B, source: "[PAPER] s II (DATCOM ground influence on wing and stabilator)"}
+surfaces:
+  # The lifting surfaces, any number (none: a helicopter without any), each at the MJCF site it
+  # names (on the fuselage body; the site is required only by the surface that names it).
+  # in_main_rotor_wake: the skewed-cylinder wake adds to its relative wind; schedule (optional):
+  # an airspeed schedule of its incidence. mjroll.surfaces.LiftingSurface; mjroll.forces.
+  wing:
+    site: {value: wing_ac, grade: B, source: "assets/apache.xml (stub-wing aerodynamic centre)"}
+    in_main_rotor_wake: {value: false, grade: B, source: "mjroll.forces: the wake load on the stub wings is in the download (download.area_m2 includes them)"}
+    area_m2: {value: 6.0, grade: E, source: "[DOSSIER] s4", why: "geometric estimate 2 x (2.1 m x 1.4-1.6 m); game gives 6.8 m^2 (C)"}
+    span_m: {value: 5.23, grade: C, source: "[DOSSIER] s4 public dimension data"}
+    section_lift_slope_per_rad: {value: 5.655, grade: E, source: "[DOSSIER] s2", why: "0.9 x 2 pi thin-aerofoil value"}
+    span_efficiency: {value: 0.85, grade: E, source: "estimate", why: "stub wing with pylons and fuselage junction"}
+    zero_lift_angle_deg: {value: 0.0, grade: E, source: "estimate", why: "section unknown; taken symmetric"}
+    stall_angle_positive_deg: {value: 15.0, grade: E, source: "[DOSSIER] s9.6 (mscsim UH-60 stabilizer peak at 15 deg)", why: "moderate-AR surface"}
+    stall_angle_negative_deg: {value: -15.0, grade: E, source: "as above", why: "symmetric section"}
+    stall_rounding_deg: {value: 3.0, grade: E, source: "estimate", why: "round-off below the peak"}
+    post_stall_blend_deg: {value: 10.0, grade: E, source: "[PROUTY] form", why: "blend width to the flat plate"}
+    cd0: {value: 0.015, grade: E, source: "estimate", why: "thick stub wing; pylon and store drag are in f_e"}
+    cd90: {value: 1.2, grade: E, source: "[DOSSIER] s9.6; [VITERNA] 1.11 + 0.018 AR = 1.19", why: "flat-plate normal force"}
+    incidence_deg: {value: 5.0, grade: E, source: "[DOSSIER] s4, s11 gap 6", why: "not found; dossier recommends +5 deg (game shows ~5 deg, meaning unclear)"}
+    vertical: {value: false, grade: B, source: "[DOSSIER] s4 (stub wings: a horizontal surface, section plane x-z; dihedral not modelled)"}
+    ground_effect: {value: true, grade: B, source: "[PAPER] s II (DATCOM ground influence on wing and stabilator)"}
 
-stabilator:
-  area_m2: {value: 3.45, grade: C, source: "[DOSSIER] s4 (game 3.22 m x 1.07 m)"}
-  span_m: {value: 3.40, grade: E, source: "[DOSSIER] s4 (Jane's-type span recalled)", why: "recalled 11 ft 2 in, not seen in a source; game 3.22 m"}
-  section_lift_slope_per_rad: {value: 5.655, grade: E, source: "0.9 x 2 pi", why: "thin-aerofoil 2 pi reduced 10 % for thickness and viscosity"}
-  span_efficiency: {value: 0.9, grade: E, source: "estimate", why: "typical planar tail surface"}
-  zero_lift_angle_deg: {value: 0.0, grade: E, source: "estimate", why: "symmetric section"}
-  stall_angle_positive_deg: {value: 15.0, grade: C, source: "[DOSSIER] s9.6 mscsim UH-60 stabilizer C_L peak at 15 deg"}
-  stall_angle_negative_deg: {value: -15.0, grade: C, source: "as above (symmetric)"}
-  stall_rounding_deg: {value: 3.0, grade: E, source: "estimate", why: "smooth peak, width chosen so the peak stays at the stated stall angle"}
-  post_stall_blend_deg: {value: 10.0, grade: E, source: "[PROUTY] form", why: "blend width to the flat plate, no data"}
-  cd0: {value: 0.012, grade: E, source: "estimate", why: "thin symmetric section at low Reynolds number"}
-  cd90: {value: 1.2, grade: C, source: "[DOSSIER] s9.6 mscsim UH-60 stabilizer C_D 1.2 at 90 deg"}
-  incidence_deg: {value: 0.0, grade: E, source: "estimate", why: "schedule below gives the incidence"}
-  vertical: {value: false, grade: B, source: "[DOSSIER] s4 (all-moving stabilator: a horizontal surface, section plane x-z)"}
-  ground_effect: {value: true, grade: B, source: "[PAPER] s II"}
-  schedule:
-    speed_1_kt: {value: 30.0, grade: E, source: "[DOSSIER] s4, s11 gap 6 (flashcards, likely AH-64D)", why: "mode logic described for the AH-64D; the A schedule is not public"}
-    incidence_1_deg: {value: 35.0, grade: A, source: "[DOSSIER] s4 TM 1-1520-238-23-7-2 rig 34-36 deg", why: "trailing edge down, full travel"}
-    speed_2_kt: {value: 80.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "dossier recommendation, no source"}
-    incidence_2_deg: {value: 0.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "streamlined in cruise"}
-    speed_3_kt: {value: 120.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "dossier recommendation, no source"}
-    incidence_3_deg: {value: -2.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "constant above speed_3"}
+  stabilator:
+    site: {value: stabilator_ac, grade: B, source: "assets/apache.xml"}
+    in_main_rotor_wake: {value: true, grade: B, source: "[PAPER] s II (main-rotor wake at the tail, after [MENAKER-ROSEN])"}
+    area_m2: {value: 3.45, grade: C, source: "[DOSSIER] s4 (game 3.22 m x 1.07 m)"}
+    span_m: {value: 3.40, grade: E, source: "[DOSSIER] s4 (Jane's-type span recalled)", why: "recalled 11 ft 2 in, not seen in a source; game 3.22 m"}
+    section_lift_slope_per_rad: {value: 5.655, grade: E, source: "0.9 x 2 pi", why: "thin-aerofoil 2 pi reduced 10 % for thickness and viscosity"}
+    span_efficiency: {value: 0.9, grade: E, source: "estimate", why: "typical planar tail surface"}
+    zero_lift_angle_deg: {value: 0.0, grade: E, source: "estimate", why: "symmetric section"}
+    stall_angle_positive_deg: {value: 15.0, grade: C, source: "[DOSSIER] s9.6 mscsim UH-60 stabilizer C_L peak at 15 deg"}
+    stall_angle_negative_deg: {value: -15.0, grade: C, source: "as above (symmetric)"}
+    stall_rounding_deg: {value: 3.0, grade: E, source: "estimate", why: "smooth peak, width chosen so the peak stays at the stated stall angle"}
+    post_stall_blend_deg: {value: 10.0, grade: E, source: "[PROUTY] form", why: "blend width to the flat plate, no data"}
+    cd0: {value: 0.012, grade: E, source: "estimate", why: "thin symmetric section at low Reynolds number"}
+    cd90: {value: 1.2, grade: C, source: "[DOSSIER] s9.6 mscsim UH-60 stabilizer C_D 1.2 at 90 deg"}
+    incidence_deg: {value: 0.0, grade: E, source: "estimate", why: "schedule below gives the incidence"}
+    vertical: {value: false, grade: B, source: "[DOSSIER] s4 (all-moving stabilator: a horizontal surface, section plane x-z)"}
+    ground_effect: {value: true, grade: B, source: "[PAPER] s II"}
+    schedule:
+      speed_1_kt: {value: 30.0, grade: E, source: "[DOSSIER] s4, s11 gap 6 (flashcards, likely AH-64D)", why: "mode logic described for the AH-64D; the A schedule is not public"}
+      incidence_1_deg: {value: 35.0, grade: A, source: "[DOSSIER] s4 TM 1-1520-238-23-7-2 rig 34-36 deg", why: "trailing edge down, full travel"}
+      speed_2_kt: {value: 80.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "dossier recommendation, no source"}
+      incidence_2_deg: {value: 0.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "streamlined in cruise"}
+      speed_3_kt: {value: 120.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "dossier recommendation, no source"}
+      incidence_3_deg: {value: -2.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "constant above speed_3"}
 
-fin:
-  area_ft2: {value: 30.0, grade: E, source: "[DOSSIER] s4, s11 gap 6", why: "25-35 ft^2; game 6.1 m^2 likely overstated"}
-  span_m: {value: 2.3, grade: E, source: "estimate", why: "fin height from the boom to the TR hub region; AR ~1.9"}
-  section_lift_slope_per_rad: {value: 5.655, grade: E, source: "0.9 x 2 pi", why: "thin-aerofoil 2 pi reduced 10 %"}
-  span_efficiency: {value: 0.9, grade: E, source: "estimate", why: "typical; end plate by the boom ignored"}
-  zero_lift_angle_deg: {value: 5.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "camber for a force to the right (-y) at zero sideslip: C_L = -0.2, ~1.3 kN at 120 kt SL, ~25 % of the antitorque (MR CCW from above, E)"}
-  stall_angle_positive_deg: {value: 25.0, grade: E, source: "estimate", why: "low-aspect-ratio fins stall late"}
-  stall_angle_negative_deg: {value: -25.0, grade: E, source: "estimate", why: "symmetric about the chord"}
-  stall_rounding_deg: {value: 3.0, grade: E, source: "estimate", why: "smooth peak at the stated stall angle"}
-  post_stall_blend_deg: {value: 10.0, grade: E, source: "[PROUTY] form", why: "blend width to the flat plate, no data"}
-  cd0: {value: 0.012, grade: E, source: "estimate", why: "thin section"}
-  cd90: {value: 1.2, grade: E, source: "[VITERNA] 1.11 + 0.018 AR = 1.14; 1.2 kept for all surfaces", why: "flat-plate value as for the other surfaces"}
-  incidence_deg: {value: 0.0, grade: E, source: "estimate", why: "the camber carries the offset"}
-  vertical: {value: true, grade: B, source: "[DOSSIER] s4 (vertical fin: section plane x-y, lift along y)"}
-  ground_effect: {value: false, grade: B, source: "vertical surface"}
+  fin:
+    site: {value: fin_ac, grade: B, source: "assets/apache.xml"}
+    in_main_rotor_wake: {value: true, grade: B, source: "[PAPER] s II (main-rotor wake at the tail, after [MENAKER-ROSEN])"}
+    area_ft2: {value: 30.0, grade: E, source: "[DOSSIER] s4, s11 gap 6", why: "25-35 ft^2; game 6.1 m^2 likely overstated"}
+    span_m: {value: 2.3, grade: E, source: "estimate", why: "fin height from the boom to the TR hub region; AR ~1.9"}
+    section_lift_slope_per_rad: {value: 5.655, grade: E, source: "0.9 x 2 pi", why: "thin-aerofoil 2 pi reduced 10 %"}
+    span_efficiency: {value: 0.9, grade: E, source: "estimate", why: "typical; end plate by the boom ignored"}
+    zero_lift_angle_deg: {value: 5.0, grade: E, source: "[DOSSIER] s11 gap 6", why: "camber for a force to the right (-y) at zero sideslip: C_L = -0.2, ~1.3 kN at 120 kt SL, ~25 % of the antitorque (MR CCW from above, E)"}
+    stall_angle_positive_deg: {value: 25.0, grade: E, source: "estimate", why: "low-aspect-ratio fins stall late"}
+    stall_angle_negative_deg: {value: -25.0, grade: E, source: "estimate", why: "symmetric about the chord"}
+    stall_rounding_deg: {value: 3.0, grade: E, source: "estimate", why: "smooth peak at the stated stall angle"}
+    post_stall_blend_deg: {value: 10.0, grade: E, source: "[PROUTY] form", why: "blend width to the flat plate, no data"}
+    cd0: {value: 0.012, grade: E, source: "estimate", why: "thin section"}
+    cd90: {value: 1.2, grade: E, source: "[VITERNA] 1.11 + 0.018 AR = 1.14; 1.2 kept for all surfaces", why: "flat-plate value as for the other surfaces"}
+    incidence_deg: {value: 0.0, grade: E, source: "estimate", why: "the camber carries the offset"}
+    vertical: {value: true, grade: B, source: "[DOSSIER] s4 (vertical fin: section plane x-y, lift along y)"}
+    ground_effect: {value: false, grade: B, source: "vertical surface"}
 
 wake:
   far_wake_ratio: {value: 2.0, grade: B, source: "momentum theory; [PAPER] s II, [MENAKER-ROSEN] growth from v_i to 2 v_i"}
@@ -160,8 +171,8 @@ wake:
   max_skew_angle_deg: {value: 88.0, grade: E, source: "numerical clamp", why: "keeps s = -z / cos(chi) finite"}
 
 ground_effect_surfaces:
+  # which surfaces feel the ground: each surface's ground_effect ([PAPER] s II: wing, stabilator)
   model: {value: "wieselsberger_helmbold", grade: B, source: "[McCORMICK] phi = (16h/b)^2 / (1 + (16h/b)^2); [HELMBOLD] slope with AR/phi; [DATCOM] s4.9 same effect by charts"}
-  applies_to: {value: [wing, stabilator], grade: B, source: "[PAPER] s II"}
 
 engine:
   power_100pct_shp: {value: 2828.0, grade: A, source: "[PAPER] l.197, [DOSSIER] s7 (transmission dual-engine limit = 100 % torque at 100 % Nr)"}

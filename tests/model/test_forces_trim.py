@@ -108,13 +108,8 @@ def test_kernel_assembles_main_rotor_and_fuselage_like_an_independent_sum(vehicl
     import dataclasses
 
     data = load_aircraft_data()
-
-    def nothing(surface):
-        return dataclasses.replace(surface, area=1e-12, span=1.0)
-
-    m = _model(vehicle, download=dataclasses.replace(data.download, area=0.0),
-               wing=nothing(data.wing), stabilator=nothing(data.stabilator),
-               fin=nothing(data.fin))
+    # no lifting surfaces at all (a vehicle may have none)
+    m = _model(vehicle, download=dataclasses.replace(data.download, area=0.0), surfaces={})
     st = m.state
     st[forces.ST_OMEGA_TAIL] = 0.0
     rng = np.random.default_rng(3)

@@ -119,8 +119,13 @@ CASES = [
     # the MJCF contract
     ("mjcf renamed tyre geom", "apache.xml", _sub('<geom name="tire_left"', '<geom name="tyre_left"'),
      "<geom name='tire_left'>"),
-    ("mjcf renamed site", "apache.xml", _sub('<site name="wing_ac"', '<site name="wing_ref"'),
-     "<site name='wing_ac'>"),
+    ("mjcf renamed site", "apache.xml", _sub('<site name="main_rotor_hub"', '<site name="rotor_hub"'),
+     "<site name='main_rotor_hub'>"),
+    # a lifting surface's site is required by the surface that names it (forces.yaml)
+    ("mjcf renamed surface site", "apache.xml", _sub('<site name="wing_ac"', '<site name="wing_ref"'),
+     "surfaces.wing.site = 'wing_ac': "),
+    ("forces surface key typo", "broken/forces.yaml",
+     _sub("    site: {value: wing_ac", "    sight: {value: wing_ac"), "did you mean 'site'"),
     ("mjcf renamed runway", "runway_scene.xml", _sub('<geom name="runway"', '<geom name="strip"'),
      "<geom name='runway'>"),
     ("missing force data file", "broken/forces.yaml", None, "no such file"),

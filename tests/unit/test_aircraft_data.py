@@ -20,9 +20,17 @@ CLASSES = [rotor.RotorParams, rotor.TailFinParams, aero.FuselageParams, aero.Dow
 # the section of the bundled data that fills each class (one of them where several do)
 SECTION_OF = {rotor.RotorParams: "main_rotor", rotor.TailFinParams: "tail_fin",
               aero.FuselageParams: "fuselage", aero.DownloadParams: "download",
-              aero.SurfaceParams: "fin", aero.StabilatorScheduleParams: "schedule",
+              aero.SurfaceParams: "surfaces.fin.params",
+              aero.StabilatorScheduleParams: "surfaces.stabilator.schedule",
               aero.WakeParams: "wake", engine.EngineParams: "engine",
               forces.DriveParams: "drive"}
+
+
+def _part(data, dotted):
+    """``data.surfaces["fin"].params`` for ``"surfaces.fin.params"`` (attributes and keys)."""
+    for name in dotted.split("."):
+        data = data[name] if isinstance(data, dict) else getattr(data, name)
+    return data
 
 
 @pytest.fixture(scope="module")
@@ -84,8 +92,8 @@ def test_a_class_cannot_be_built_without_its_fields(cls, bundled):
     with pytest.raises(TypeError):
         cls()
     # all fields but one: Python names the one that is missing
-    full = dataclasses.asdict(getattr(bundled, SECTION_OF[cls]))
-    assert cls(**full) == getattr(bundled, SECTION_OF[cls])
+    full = dataclasses.asdict(_part(bundled, SECTION_OF[cls]))
+    assert cls(**full) == _part(bundled, SECTION_OF[cls])
     for name in list(full)[:: max(1, len(full) // 4)]:
         kw = {k: v for k, v in full.items() if k != name}
         with pytest.raises(TypeError, match=name):
@@ -108,7 +116,8 @@ def test_helpers_take_their_aircraft_data_explicitly(bundled):
     assert not hasattr(engine, "POWER_100PCT_SHP") and not hasattr(engine, "POWER_100PCT")
     # with the data given they work: the schedule of the bundled file, 40 KIAS on the first
     # ramp of its three points (30 kt 35 deg, 80 kt 0 deg): 35 (1 - 10/50) = 28 deg
-    assert aero.stabilator_incidence_deg(40.0, bundled.schedule) == pytest.approx(28.0)
+    schedule = bundled.surfaces["stabilator"].schedule
+    assert aero.stabilator_incidence_deg(40.0, schedule) == pytest.approx(28.0)
 
 
 # ------------------------------------------------------------------ the data file
@@ -119,9 +128,13 @@ def test_helpers_take_their_aircraft_data_explicitly(bundled):
      "allowed: cheeseman_bennett_1955, hayden_1976, none"),
     ("fuselage.flat_plate_area_ft2", "fuselage.flat_plate_area_m2", "flat_plate_area_ft2 is accepted"),
     ("download.drag_coefficient", "download.drag_coefficient", "vertical drag coefficient"),
-    ("wing.vertical", "wing.vertical", "vertical surface"),
-    ("fin.stall_angle_positive_deg", "fin.stall_angle_positive_rad", "stall_angle_positive_deg is accepted"),
-    ("stabilator.schedule.speed_2_kt", "stabilator.schedule.speed_2_m_per_s", "speed_2_kt is accepted"),
+    ("surfaces.wing.vertical", "surfaces.wing.vertical", "vertical surface"),
+    ("surfaces.fin.stall_angle_positive_deg", "surfaces.fin.stall_angle_positive_rad",
+     "stall_angle_positive_deg is accepted"),
+    ("surfaces.stabilator.schedule.speed_2_kt", "surfaces.stabilator.schedule.speed_2_m_per_s",
+     "speed_2_kt is accepted"),
+    ("surfaces.fin.site", "surfaces.fin.site", "the MJCF site"),
+    ("surfaces.wing.in_main_rotor_wake", "surfaces.wing.in_main_rotor_wake", "in the download"),
     ("wake.far_wake_ratio", "wake.far_wake_ratio", "far-wake velocity"),
     ("tail_rotor_fin_interaction.k_power", "tail_rotor_fin_interaction.k_power", "power increment"),
     ("engine.power_100pct_shp", "engine.power_100pct_w", "power_100pct_shp is accepted"),
@@ -135,25 +148,34 @@ def test_a_missing_key_is_an_error_naming_it(tmp_path, dotted, key, meaning):
 
 
 def test_the_bundled_file_loads_whole(bundled):
-    """Every field of every class is in the file (the fin's vertical flag among them)."""
-    assert bundled.fin.vertical is True
-    assert bundled.wing.vertical is False and bundled.stabilator.vertical is False
+    """Every field of every class is in the file (the fin's vertical flag among them), and
+    the surfaces in the file's order with their sites, wake flags and schedule."""
+    s = bundled.surfaces
+    assert list(s) == ["wing", "stabilator", "fin"]
+    assert s["fin"].params.vertical is True
+    assert s["wing"].params.vertical is False and s["stabilator"].params.vertical is False
+    assert [x.site for x in s.values()] == ["wing_ac", "stabilator_ac", "fin_ac"]
+    assert [x.in_main_rotor_wake for x in s.values()] == [False, True, True]
+    assert s["wing"].schedule is None and s["fin"].schedule is None
+    assert s["stabilator"].schedule.incidence_1 == pytest.approx(math.radians(35.0))
     assert bundled.tail_fin.pusher and bundled.tail_fin.fin_area_blocked == 1.4
     assert bundled.tail_rotor.induced_power_factor == 1.0
 
 
 @pytest.mark.parametrize("dotted, value, needle", [
-    ("fin.vertical", False, "fin.vertical: value False; allowed: true"),
-    ("wing.vertical", True, "wing.vertical: value True; allowed: false"),
-    ("fin.ground_effect", 1, "fin.ground_effect: value 1; allowed: true or false"),
+    ("surfaces.fin.ground_effect", 1, "surfaces.fin.ground_effect: value 1; allowed: true or false"),
+    ("surfaces.fin.in_main_rotor_wake", "yes",
+     "surfaces.fin.in_main_rotor_wake = 'yes': true or false"),
+    ("surfaces.fin.site", 3, "surfaces.fin.site = 3: the name of an MJCF site"),
     ("main_rotor.n_blades", 4.5, "main_rotor.n_blades: value 4.5; allowed: a whole number"),
     ("engine.ground_roll_pct", "half", "engine.ground_roll_pct: value 'half'; allowed: a finite number"),
     ("download.area_m2", math.inf, "download.area_m2: value inf; allowed: a finite number"),
     ("tail_rotor_fin_interaction.configuration", "sideways", "allowed: pusher, tractor"),
-    ("ground_effect_surfaces.applies_to", ["wing"], "ground_effect_surfaces.applies_to: value ['wing']"),
     ("ground_effect_surfaces.model", "datcom", "ground_effect_surfaces.model: value 'datcom'; allowed: wieselsberger_helmbold"),
-    ("stabilator.schedule.speed_2_kt", 20.0, "section 'stabilator.schedule': schedule speeds must increase"),
-    ("fin.stall_angle_positive_deg", 6.0, "section 'fin': need stall_negative + rounding < zero_lift_angle"),
+    ("surfaces.stabilator.schedule.speed_2_kt", 20.0,
+     "section 'surfaces.stabilator.schedule': schedule speeds must increase"),
+    ("surfaces.fin.stall_angle_positive_deg", 6.0,
+     "section 'surfaces.fin': need stall_negative + rounding < zero_lift_angle"),
     ("main_rotor.tip_loss", 1.2, "section 'main_rotor': tip_loss must be in (0.5, 1]"),
 ])
 def test_a_bad_value_is_an_error_naming_it(tmp_path, dotted, value, needle):
@@ -166,6 +188,10 @@ def test_a_bad_value_is_an_error_naming_it(tmp_path, dotted, value, needle):
     ("main_rotor.flap_inertia_kg_m2", "flap_inertia_kg", "main_rotor.flap_inertia_kg is not a known parameter"),
     ("tail_rotor_fin_interaction.k_power", "k_powr", "tail_rotor_fin_interaction.k_powr is not a known parameter"),
     ("wake.far_wake_ratio", "far_wake_ratio_m", "wake.far_wake_ratio_m is not a known parameter"),
+    ("surfaces.wing.site", "sight", "surfaces.wing.sight is not a known parameter; did you mean "
+     "'site'?"),
+    ("ground_effect_surfaces.model", "applies_to",
+     "ground_effect_surfaces.applies_to is not a known key; allowed: model"),
 ])
 def test_an_unknown_key_or_a_wrong_unit_is_an_error(tmp_path, dotted, rename, needle):
     msg = _error(_write_edited(tmp_path, dotted, rename=rename))
@@ -174,21 +200,23 @@ def test_an_unknown_key_or_a_wrong_unit_is_an_error(tmp_path, dotted, rename, ne
 
 def test_a_key_given_twice_in_two_units_is_an_error(tmp_path):
     raw = yaml.safe_load(forces.default_aircraft_path().read_text())
-    raw["wing"]["area_ft2"] = dict(raw["wing"]["area_m2"], value=64.6)
+    wing = raw["surfaces"]["wing"]
+    wing["area_ft2"] = dict(wing["area_m2"], value=64.6)
     path = tmp_path / "twice.yaml"
     path.write_text(yaml.safe_dump(raw, sort_keys=False))
-    assert "wing.area_ft2: area is given twice" in _error(path)
+    assert "surfaces.wing.area_ft2: area is given twice" in _error(path)
 
 
 def test_a_unit_suffix_converts_to_si(tmp_path, bundled):
     """The same quantity in another accepted unit gives the same SI value: 30 ft^2 of fin
     (0.3048^2 m^2/ft^2) written as m^2, and the 150-s contingency stays 150 s."""
     raw = yaml.safe_load(forces.default_aircraft_path().read_text())
-    fin = raw["fin"]
+    fin = raw["surfaces"]["fin"]
     fin["area_m2"] = dict(fin.pop("area_ft2"), value=30.0 * 0.3048 ** 2)
     path = tmp_path / "si.yaml"
     path.write_text(yaml.safe_dump(raw, sort_keys=False))
     data = load_aircraft_data(path)
-    assert data.fin.area == pytest.approx(bundled.fin.area, rel=1e-15)
-    assert bundled.fin.area == pytest.approx(2.787091, rel=1e-6)
+    bundled_fin = bundled.surfaces["fin"].params
+    assert data.surfaces["fin"].params.area == pytest.approx(bundled_fin.area, rel=1e-15)
+    assert bundled_fin.area == pytest.approx(2.787091, rel=1e-6)
     assert data.engine.oei_contingency_duration == 150.0

@@ -179,12 +179,14 @@ def test_every_force_parameter_has_a_sign_rule():
 
     data = forces.load_aircraft_data()
     checked = 0
-    for f in dataclasses.fields(forces.AircraftData):
-        if f.name in ("source", "provenance"):
-            continue
-        for field in dataclasses.fields(type(getattr(data, f.name))):
+    classes = [type(getattr(data, f.name)) for f in dataclasses.fields(forces.AircraftData)
+               if f.name not in ("source", "provenance", "surfaces")]
+    for surface in data.surfaces.values():  # the lifting surfaces and their schedules
+        classes += [type(surface.params), type(surface.schedule or surface.params)]
+    for cls in classes:
+        for field in dataclasses.fields(cls):
             if field.metadata.get("kind") in ("number", "integer"):
-                assert field.name in params.SIGN, (f.name, field.name)
+                assert field.name in params.SIGN, (cls.__name__, field.name)
                 checked += 1
     assert checked > 100
 

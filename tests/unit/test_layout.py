@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from mjroll import engine, flight, forces, frames, layout, loop, phases, types, vehicle
+from mjroll import engine, flight, forces, frames, layout, loop, phases, surfaces, types, vehicle
 from mjroll._jit import py_func
 
 
@@ -55,12 +55,19 @@ def test_modules_bind_the_declared_constants():
                         (engine, layout.ENGINE_PARAMS), (flight, layout.FLIGHT_PARAMS),
                         (phases, layout.PHASE_STATE), (phases, layout.PLAN),
                         (loop, layout.LOOP_INTS), (loop, layout.CHECK_STATE),
-                        (vehicle, layout.STRUT_PARAMS)):
+                        (vehicle, layout.STRUT_PARAMS), (surfaces, layout.SURFACE),
+                        (forces, layout.SURFACE), (forces, layout.SURFACE_OUT)):
         for name, value in lay.constants().items():
             assert getattr(module, name) == value, (module.__name__, name)
     # a few by hand: the names other code relies on
     assert (types.O_AIRSPEED, types.N_OBS, types.K_BRAKE, types.C_TOSS) == (5, 25, 4, 8)
-    assert (forces.OUT_MAIN_THRUST, forces.OUT_SIZE_TOTAL, engine.ES_POWER_DELIVERED) == (8, 34, 10)
+    # 27 outputs: 6 wrench, 2 powers, 9 main rotor, 2 tail rotor, download, fuselage drag,
+    # tail-rotor fin factor, hub height, 3 hub moment, airspeed (each surface's loads are its
+    # SURFACE_OUT row)
+    assert (forces.OUT_MAIN_THRUST, forces.OUT_SIZE_TOTAL, engine.ES_POWER_DELIVERED) == (8, 27, 10)
+    # a surface row: its 16 aerodynamic parameters (area .. ground, what surface_force reads),
+    # 2 flags, the 6 schedule values and the 3 coordinates of its point
+    assert (surfaces.SF_NPARAM, surfaces.SF_GROUND, forces.SF_SIZE) == (16, 15, 27)
     assert phases.EV_BASE + phases.EV_SIZE * len(phases.EVENTS) == phases.N_PHASE_STATE
 
 

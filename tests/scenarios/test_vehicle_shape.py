@@ -1,0 +1,81 @@
+"""A vehicle folder of another shape flies with no code edit: the Apache without its stub wing.
+
+The copy of ``assets/apache`` (with its MJCF and scene beside it, as the manifest names them
+``../apache.xml``) loses the ``surfaces.wing`` entry of its force data and the ``wing_ac`` site
+of its MJCF; ``MJROLL_VEHICLES_DIR`` points mjroll at it. It validates, and a short
+all-engines takeoff (lift-off at 20 KTAS, end at a 10-ft wheel height, 30 s) ends with the
+outcome ``success`` and a lift-off and takeoff distance. The full data file against the
+wingless MJCF is refused in one line (the wing's site is required by the wing).
+"""
+
+import json
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+
+from mjroll import cli
+
+ROOT = Path(__file__).resolve().parents[2]
+ASSETS = ROOT / "assets"
+SCENARIO = ROOT / "scenarios" / "paper_aeo.yaml"
+NAME = "wingless"
+
+
+def _drop_wing(text: str) -> str:
+    start = text.index("\n  wing:\n")
+    end = text.index("\n  stabilator:\n")
+    return text[:start] + text[end:]
+
+
+def _folder(base: Path, drop_data=True) -> Path:
+    shutil.copytree(ASSETS / "apache", base / NAME)
+    for xml in ("apache.xml", "runway_scene.xml"):
+        shutil.copy(ASSETS / xml, base / xml)
+    if drop_data:
+        forces = base / NAME / "forces.yaml"
+        forces.write_text(_drop_wing(forces.read_text(encoding="utf-8")), encoding="utf-8")
+    mjcf = base / "apache.xml"
+    text = mjcf.read_text(encoding="utf-8")
+    changed = re.sub(r'\s*<site name="wing_ac"[^>]*/>', "", text)
+    assert changed != text
+    mjcf.write_text(changed, encoding="utf-8")
+    scenario = base / "scenario.yaml"
+    text = SCENARIO.read_text(encoding="utf-8")
+    assert "  model: apache\n" in text
+    scenario.write_text(text.replace("  model: apache\n", f"  model: {NAME}\n"), encoding="utf-8")
+    return scenario
+
+
+@pytest.fixture
+def env(tmp_path, monkeypatch):
+    monkeypatch.setenv("MJROLL_VEHICLES_DIR", str(tmp_path))
+    monkeypatch.setenv("MJROLL_CACHE_DIR", str(tmp_path / "cache"))
+    return tmp_path
+
+
+def test_the_wingless_apache_validates_and_flies(env, capsys):
+    scenario = _folder(env)
+    assert cli.main(["validate", str(scenario)]) == 0, capsys.readouterr().err
+    out = env / "out"
+    code = cli.main(["run", str(scenario), "--quiet", "--out", str(out),
+                     "--set", "stop.max_time_s=30", "--set", "procedure.liftoff_speed_kt=20",
+                     "--set", "procedure.end_height_ft=10"])
+    assert code == 0, capsys.readouterr().err
+    summary = json.loads((out / "summary.json").read_text())
+    flat = {}
+    for value in summary.values():
+        if isinstance(value, dict):
+            flat.update(value)
+    flat.update(summary)
+    assert flat["outcome"] == "success", flat.get("reason")
+    # it rolled, lifted off and climbed to 10 ft: 20 KTAS is reached on the runway
+    assert 50.0 < flat["liftoff_distance_ft"] < flat["takeoff_distance_ft"] < 3000.0
+
+
+def test_the_wing_data_with_a_wingless_mjcf_is_refused_in_one_line(env, capsys):
+    scenario = _folder(env, drop_data=False)
+    assert cli.main(["validate", str(scenario)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "forces.yaml: surfaces.wing.site = 'wing_ac'" in err, err
