@@ -14,6 +14,18 @@ Every number of the engines and the drive train is aircraft data (:class:`Engine
 data file's ``engine`` section); the figures quoted below are the AH-64A's of
 ``assets/apache/forces.yaml``.
 
+Number of engines
+-----------------
+``engine.count`` (N, a whole number >= 2) says how many identical engines there are; each
+rating below is per engine. All engines: ``min(N x AEO rating, transmission limit)``. One engine
+inoperative (OEI): the failed engine's output decays while the other ``N - 1`` rise to their
+OEI rating, ``min(failed output + (N - 1) x OEI rating, transmission limit)``; the contingency
+time counts while each survivor delivers more than its 30-min rating. The torque gauge reads
+the total (:func:`torque_gauge`, one formula for any N). A single-engine vehicle (N = 1) is
+refused: every takeoff procedure of mjroll with a failure (continued, rejected, Category A)
+studies flight after one engine fails with the others still driving the rotor, which with one
+engine is an autorotation, a different model.
+
 Torque scale [PAPER l.197; DOSSIER s7, s11 gap 9]
 -------------------------------------------------
 Torque percent is total engine torque on the paper's main-transmission scale: 100 % =
@@ -24,8 +36,8 @@ same.
 
 Ratings (per engine at SL ISA, torque %; AH-64A values)
 -------------------------------------------------------
-- AEO per engine: 57 % (the intermediate / 30-min rating, E) -> 114 % for two engines, so the
-  transmission limit (takeoff rating, 100 %) caps AEO at SL ISA.
+- AEO per engine: 57 % (the intermediate / 30-min rating, E) -> 114 % for the AH-64A's two
+  engines, so the transmission limit (takeoff rating, 100 %) caps AEO at SL ISA.
 - OEI contingency (2.5-min): 61 %, usable for at most 150 s of contingency time, then the
   30-min OEI rating (57 %, E). Contingency time counts while the surviving engine delivers more
   than the 30-min rating; when it reaches 150 s the limit drops to the 30-min rating at once.
@@ -45,9 +57,9 @@ at SL ISA. The transmission limit (100 %) caps the AEO total; it is not lapsed.
 Engine failure (E)
 ------------------
 ``fail_engine(i)``: from the moment of failure the failed engine's output decays from its last
-delivered share with tau_f = 0.5 s; the surviving engine's available power rises from its last
+delivered share with tau_f = 0.5 s; each surviving engine's available power rises from its last
 delivered share to its OEI limit with tau_s = 0.7 s (first order, exact exponential update,
-stable for any dt). Before the failure both engines share the load equally and their available
+stable for any dt). Before the failure the N engines share the load equally and their available
 power sits at the (lapsed) AEO limit without lag (fast governor).
 
 Required power
@@ -107,6 +119,9 @@ class EngineParams:
     100 % is ``power_100pct``); the data file's ``engine``. Every field is aircraft data: there
     are no defaults. Each field's meaning and unit is in its declaration."""
 
+    count: int = parameter(
+        "", "number of engines N [-], a whole number >= 2 (each rating is per engine)",
+        kind="integer")
     power_100pct: float = parameter("_w", "power at 100 % torque and 100 % Nr [W]")
     transmission_limit_pct: float = parameter(
         "", "all-engines total torque limit = takeoff rating [% torque]")
@@ -127,6 +142,11 @@ class EngineParams:
         "", "shortfall below which no over-torque is flagged [% torque]")
 
     def __post_init__(self):
+        if self.count < 2:
+            raise ValueError(
+                f"count {self.count}: allowed: 2 or more engines (mjroll's takeoffs with a "
+                "failure fly on the engines left; one engine failing is an autorotation, not "
+                "modelled)")
         if not 0.0 < self.transmission_efficiency <= 1.0:
             raise ValueError("transmission_efficiency must be in (0, 1]")
         if self.failure_time_constant <= 0.0 or self.oei_rise_time_constant <= 0.0:
@@ -146,8 +166,8 @@ globals().update(ENGINE_STATE.constants())
 
 @njit
 def aeo_available(ep, rotor_speed):
-    """All-engines power available [W]: two engines or the transmission torque limit."""
-    a = 2.0 * ep[EP_AEO_ENGINE_LIMIT]
+    """All-engines power available [W]: N engines or the transmission torque limit."""
+    a = ep[EP_COUNT] * ep[EP_AEO_ENGINE_LIMIT]
     b = ep[EP_TRANS_LIMIT] * rotor_speed
     return a if a < b else b
 
@@ -186,8 +206,9 @@ def engine_step(ep, es, dt, main_rotor_power, tail_rotor_power, rotor_speed):
     if es[ES_FAILED_ENGINE] == NO_FAILURE:
         avail = aeo_available(ep, rotor_speed)
         delivered = req if req < avail else avail
-        es[ES_ENGINE_SHARE] = 0.5 * delivered
+        es[ES_ENGINE_SHARE] = delivered / ep[EP_COUNT]
     else:
+        survivors = ep[EP_COUNT] - 1.0
         es[ES_TIME_SINCE_FAILURE] += dt
         es[ES_FAILED_OUTPUT] *= math.exp(-dt / ep[EP_FAILURE_TC])
         limit = oei30 if es[ES_CONTINGENCY_EXPIRED] != 0.0 else ep[EP_CONT_LIMIT]
@@ -196,11 +217,11 @@ def engine_step(ep, es, dt, main_rotor_power, tail_rotor_power, rotor_speed):
         if sa > limit:
             sa = limit
         es[ES_SURVIVOR_AVAILABLE] = sa
-        avail = es[ES_FAILED_OUTPUT] + sa
+        avail = es[ES_FAILED_OUTPUT] + survivors * sa
         if avail > trans_limit:
             avail = trans_limit
         delivered = req if req < avail else avail
-        survivor_out = delivered - es[ES_FAILED_OUTPUT]
+        survivor_out = (delivered - es[ES_FAILED_OUTPUT]) / survivors   # each survivor
         if survivor_out < 0.0:
             survivor_out = 0.0
         es[ES_ENGINE_SHARE] = survivor_out
@@ -237,7 +258,7 @@ def _state_property(index, kind=float, doc=""):
 
 
 class Engine:
-    """Two-engine power plant with ratings, lapse, failure and over-torque bookkeeping.
+    """N-engine power plant with ratings, lapse, failure and over-torque bookkeeping.
 
     Use: ``eng = Engine(load_aircraft_data().engine, pressure, temperature)``; each step
     ``eng.step(dt, main_rotor_power, tail_rotor_power)``, then read ``eng.torque_pct``,
@@ -260,6 +281,7 @@ class Engine:
         self.s = ENGINE_STATE.zeros()
         p100 = params.power_100pct
         self.p[EP_P100] = p100
+        self.p[EP_COUNT] = params.count
         self.p[EP_TRANS_LIMIT] = params.transmission_limit_pct * 0.01 * p100
         self.p[EP_TOL] = params.over_torque_tolerance_pct * 0.01 * p100
         self.p[EP_EFFICIENCY] = params.transmission_efficiency
@@ -281,7 +303,7 @@ class Engine:
         self.p[EP_OEI30_LIMIT] = p.oei_30min_pct * 0.01 * p100 * self.lapse
 
     def reset(self) -> None:
-        """Both engines healthy, timers and flags cleared."""
+        """All engines healthy, timers and flags cleared."""
         self.s[:] = 0.0
         self.s[ES_FAILED_ENGINE] = NO_FAILURE
         self.s[ES_POWER_AVAILABLE] = self._aeo_available()
@@ -303,7 +325,8 @@ class Engine:
         return float(self.p[EP_TRANS_LIMIT])
 
     def _aeo_available(self, rotor_speed: float = 1.0) -> float:
-        return min(2.0 * float(self.p[EP_AEO_ENGINE_LIMIT]), self._trans_limit * rotor_speed)
+        return min(float(self.p[EP_COUNT] * self.p[EP_AEO_ENGINE_LIMIT]),
+                   self._trans_limit * rotor_speed)
 
     time = _state_property(ES_TIME, doc="[s] engine clock")
     failed_engine = _state_property(ES_FAILED_ENGINE, int, "failed engine index, -1 none")
@@ -325,16 +348,20 @@ class Engine:
     def rating_torque_pct(self, rating: str) -> float:
         """Torque [%] of a rating at the current ambient conditions.
 
-        ``'takeoff'`` (AEO: min(2 x engine, transmission)), ``'oei_contingency'``,
-        ``'oei_30min'``, ``'ground_roll'`` (the commanded level, capped by takeoff).
+        ``'takeoff'`` (AEO: min(N x engine, transmission)), ``'oei_contingency'`` and
+        ``'oei_30min'`` (one engine inoperative: min((N - 1) x engine, transmission)),
+        ``'ground_roll'`` (the commanded level, capped by takeoff).
         """
         p100 = self._p100
+        survivors = self.params.count - 1
         if rating == "takeoff":
             return power_to_torque_pct(self._aeo_available(), power_100pct=p100)
         if rating == "oei_contingency":
-            return power_to_torque_pct(min(self._cont_limit, self._trans_limit), power_100pct=p100)
+            return power_to_torque_pct(min(survivors * self._cont_limit, self._trans_limit),
+                                       power_100pct=p100)
         if rating == "oei_30min":
-            return power_to_torque_pct(min(self._oei30_limit, self._trans_limit), power_100pct=p100)
+            return power_to_torque_pct(min(survivors * self._oei30_limit, self._trans_limit),
+                                       power_100pct=p100)
         if rating == "ground_roll":
             return min(self.params.ground_roll_pct, self.rating_torque_pct("takeoff"))
         raise ValueError(f"unknown rating {rating!r}; allowed: takeoff, oei_contingency, "
@@ -342,9 +369,10 @@ class Engine:
 
     # -- events and stepping -----------------------------------------------------------------
     def fail_engine(self, index: int = 0) -> None:
-        """Fail engine ``index`` (0 or 1) now. A second call is ignored (no double failure)."""
-        if index not in (0, 1):
-            raise ValueError("engine index must be 0 or 1")
+        """Fail engine ``index`` (0 .. N - 1) now. A second call is ignored (no double
+        failure)."""
+        if not 0 <= index < self.params.count:
+            raise ValueError(f"engine index {index}: allowed 0 to {self.params.count - 1}")
         py_func(engine_fail)(self.s, index)
 
     def step(self, dt: float, main_rotor_power: float, tail_rotor_power: float,

@@ -331,10 +331,11 @@ FORCE_OUT = Layout("force-model outputs", (
     "airspeed",               # true airspeed at the CG [m/s]
 ), prefix="OUT_", size_const="OUT_SIZE_TOTAL")
 
-# The engines (mjroll.engine): parameters (W, s, [-]; the lapsed limits set by
+# The engines (mjroll.engine): parameters (W, s, [-]; count: the number of engines N; each
+# limit is per engine; the lapsed limits set by
 # Engine.set_ambient) and state (what Engine exposes as attributes).
 ENGINE_PARAMS = Layout("engine parameters", (
-    "p100", "trans_limit", "tol", "aeo_engine_limit", "cont_limit", "oei30_limit",
+    "p100", "count", "trans_limit", "tol", "aeo_engine_limit", "cont_limit", "oei30_limit",
     "efficiency", "accessory", "failure_tc", "rise_tc", "cont_duration",
 ), prefix="EP_", size_const="N_EP")
 

@@ -89,7 +89,7 @@ SIGN = {
     "k_block_pusher": NON_NEGATIVE, "k_block_tractor": NON_NEGATIVE, "k_power": NON_NEGATIVE,
     "k_wake_pusher": NON_NEGATIVE, "k_wake_tractor": NON_NEGATIVE,
     # engine and drive
-    "power_100pct": POSITIVE, "transmission_limit_pct": POSITIVE,
+    "count": POSITIVE, "power_100pct": POSITIVE, "transmission_limit_pct": POSITIVE,
     "aeo_engine_limit_pct": POSITIVE, "oei_contingency_pct": POSITIVE,
     "oei_contingency_duration": POSITIVE, "oei_30min_pct": POSITIVE,
     "ground_roll_pct": POSITIVE, "failure_time_constant": POSITIVE,

@@ -175,6 +175,10 @@ ground_effect_surfaces:
   model: {value: "wieselsberger_helmbold", grade: B, source: "[McCORMICK] phi = (16h/b)^2 / (1 + (16h/b)^2); [HELMBOLD] slope with AR/phi; [DATCOM] s4.9 same effect by charts"}
 
 engine:
+  # Each rating is per engine; count engines share the load (mjroll.engine: all engines
+  # min(count x aeo_engine_limit, transmission); one inoperative min(failed + (count - 1) x oei
+  # rating, transmission)).
+  count: {value: 2, grade: A, source: "[DOSSIER] s7 (2 x GE T700-GE-701 or -701C; seed l.162)"}
   power_100pct_shp: {value: 2828.0, grade: A, source: "[PAPER] l.197, [DOSSIER] s7 (transmission dual-engine limit = 100 % torque at 100 % Nr)"}
   transmission_limit_pct: {value: 100.0, grade: A, source: "[PAPER] l.197 (takeoff torque P_TO = 100 %)"}
   aeo_engine_limit_pct: {value: 57.0, grade: E, source: "[DOSSIER] s11 gap 9", why: "per-engine intermediate (30-min) rating; 2 x 57 % > 100 %, so the transmission limits AEO at SL ISA"}

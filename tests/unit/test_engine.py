@@ -13,7 +13,7 @@ SHP100 = 2828.0 * HP
 # here so that the checks of the engine logic do not move with the data file
 # (test_bundled_engine_data_is_the_papers checks the file against the paper).
 PARAMS = E.EngineParams(
-    power_100pct=SHP100, transmission_limit_pct=100.0, aeo_engine_limit_pct=57.0,
+    count=2, power_100pct=SHP100, transmission_limit_pct=100.0, aeo_engine_limit_pct=57.0,
     oei_contingency_pct=61.0, oei_contingency_duration=150.0, oei_30min_pct=57.0,
     ground_roll_pct=50.0, failure_time_constant=0.5, oei_rise_time_constant=0.7,
     accessory_power=35.0 * HP, transmission_efficiency=0.97, lapse_temperature_exponent=0.5,
