@@ -124,6 +124,8 @@ CASES = [
     # a lifting surface's site is required by the surface that names it (forces.yaml)
     ("mjcf renamed surface site", "apache.xml", _sub('<site name="wing_ac"', '<site name="wing_ref"'),
      "surfaces.wing.site = 'wing_ac': "),
+    ("forces one engine", "broken/forces.yaml", _sub("  count: {value: 2,", "  count: {value: 1,"),
+     "count 1: allowed: 2 or more engines"),
     ("forces surface key typo", "broken/forces.yaml",
      _sub("    site: {value: wing_ac", "    sight: {value: wing_ac"), "did you mean 'site'"),
     ("mjcf renamed runway", "runway_scene.xml", _sub('<geom name="runway"', '<geom name="strip"'),

@@ -1,4 +1,5 @@
-"""A vehicle folder of another shape flies with no code edit: the Apache without its stub wing.
+"""A vehicle folder of another shape flies with no code edit: the Apache without its stub wing,
+and the Apache with three engines.
 
 The copy of ``assets/apache`` (with its MJCF and scene beside it, as the manifest names them
 ``../apache.xml``) loses the ``surfaces.wing`` entry of its force data and the ``wing_ac`` site
@@ -6,8 +7,16 @@ of its MJCF; ``MJROLL_VEHICLES_DIR`` points mjroll at it. It validates, and a sh
 all-engines takeoff (lift-off at 20 KTAS, end at a 10-ft wheel height, 30 s) ends with the
 outcome ``success`` and a lift-off and takeoff distance. The full data file against the
 wingless MJCF is refused in one line (the wing's site is required by the wing).
+
+The three-engine copy has ``engine.count: 3`` and per-engine ratings lowered to 40 % (all
+engines and 2.5-min contingency) and 35 % (30 min) so that N shows through the 100 %
+transmission limit: all engines ``min(3 x 40, 100) = 100 %``, one inoperative ``2 x 40 = 80 %``
+(a two-engine copy would have 40 %). An engine fails at a 5-ft wheel height after a 25-KTAS
+lift-off; 3 s later (7 time constants of the survivors' 0.7-s rise, the failed engine's output
+e^-6 of what it was) the torque available is 80 % to within 0.5 %.
 """
 
+import csv
 import json
 import re
 import shutil
@@ -79,3 +88,44 @@ def test_the_wing_data_with_a_wingless_mjcf_is_refused_in_one_line(env, capsys):
     assert cli.main(["validate", str(scenario)]) == 2
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and "forces.yaml: surfaces.wing.site = 'wing_ac'" in err, err
+
+
+def test_a_three_engine_apache_flies_an_engine_failure_on_its_two_survivors(env, capsys):
+    name = "three"
+    shutil.copytree(ASSETS / "apache", env / name)
+    for xml in ("apache.xml", "runway_scene.xml"):
+        shutil.copy(ASSETS / xml, env / xml)
+    forces = env / name / "forces.yaml"
+    text = forces.read_text(encoding="utf-8")
+    for old, new in (("  count: {value: 2,", "  count: {value: 3,"),
+                     ("  aeo_engine_limit_pct: {value: 57.0,", "  aeo_engine_limit_pct: {value: 40.0,"),
+                     ("  oei_contingency_pct: {value: 61.0,", "  oei_contingency_pct: {value: 40.0,"),
+                     ("  oei_30min_pct: {value: 57.0,", "  oei_30min_pct: {value: 35.0,")):
+        assert old in text, old
+        text = text.replace(old, new)
+    forces.write_text(text, encoding="utf-8")
+    scenario = env / "three.yaml"
+    base = (ROOT / "scenarios" / "paper_fig5.yaml").read_text(encoding="utf-8")
+    scenario.write_text(base.replace("  model: apache\n", f"  model: {name}\n"), encoding="utf-8")
+    out = env / "out3"
+    code = cli.main(["run", str(scenario), "--quiet", "--out", str(out),
+                     "--set", "engine_failure.at=height", "--set", "engine_failure.height_ft=5",
+                     "--set", "procedure.liftoff_speed_kt=25", "--set", "stop.max_time_s=45"])
+    assert code == 0, capsys.readouterr().err
+    summary = json.loads((out / "summary.json").read_text())
+    flat = {}
+    for value in summary.values():
+        if isinstance(value, dict):
+            flat.update(value)
+    flat.update(summary)
+    assert flat["outcome"] in ("success", "cto_not_reached"), flat.get("reason")
+    assert flat["takeoff_torque_available_pct"] == pytest.approx(100.0, abs=1e-9)
+    assert flat["oei_torque_available_pct"] == pytest.approx(80.0, abs=1e-9)
+    t_fail = flat["engine_failure_time_s"]
+    assert t_fail > 0 and flat["min_wheel_height_ft"] > 0.0     # it flew on after the failure
+    with (out / "history.csv").open() as fh:
+        rows = [r for r in csv.DictReader(fh) if float(r["time_s"]) > t_fail + 3.0]
+    assert len(rows) > 100
+    available = [float(r["torque_available_pct"]) for r in rows]
+    assert min(available) == pytest.approx(80.0, abs=0.5)
+    assert max(available) == pytest.approx(80.0, abs=0.5)
