@@ -311,9 +311,10 @@ def wake_velocity(x, y, z, chi, v_i, rotor_radius, p, out):
 # field is aircraft data from the data file (assets/apache/forces.yaml): none has a default.
 @dataclass(frozen=True)
 class SurfaceParams:
-    """A lifting surface (stub wing, stabilator or fin), all angles [rad]; the data file's
-    ``wing``, ``stabilator`` and ``fin``. ``cd90`` is ~1.2 for flat plates (Viterna
-    1.11 + 0.018 AR). Each field's meaning and unit is in its declaration."""
+    """A lifting surface's aerodynamics (stub wing, stabilator, fin ...), all angles [rad]; the
+    parameters of an entry of the data file's ``surfaces`` (:class:`LiftingSurface`). ``cd90``
+    is ~1.2 for flat plates (Viterna 1.11 + 0.018 AR). Each field's meaning and unit is in its
+    declaration."""
 
     area: float = parameter("_m2", "planform area S [m^2]")
     span: float = parameter("_m", "span b (fin: height) [m]")
@@ -374,8 +375,9 @@ class SurfaceParams:
 
 @dataclass(frozen=True)
 class StabilatorScheduleParams:
-    """Stabilator incidence schedule (the data file's ``stabilator.schedule``): calibrated
-    airspeeds [m/s], incidences [rad] (trailing edge down positive)."""
+    """Incidence schedule of a surface (its ``schedule`` in the data file's ``surfaces``; the
+    AH-64A's stabilator): calibrated airspeeds [m/s], incidences [rad] (trailing edge down
+    positive)."""
 
     speed_1: float = parameter("_m_per_s", "calibrated airspeed V1, incidence I1 below [m/s]")
     incidence_1: float = parameter("_rad", "incidence I1 at and below V1 [rad]")

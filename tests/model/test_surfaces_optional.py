@@ -48,7 +48,8 @@ def _wing_closed_form(data, r, v_rel, rates, rho):
     tau = w.section_lift_slope / (math.pi * w.span_efficiency * aspect)
     slope = w.section_lift_slope / (math.sqrt(1.0 + tau * tau) + tau)
     # the linear part of the lift curve: below the stall angle less the round-off width
-    assert w.stall_angle_negative + w.stall_rounding < alpha < w.stall_angle_positive - w.stall_rounding
+    assert (w.stall_angle_negative + w.stall_rounding < alpha
+            < w.stall_angle_positive - w.stall_rounding)
     cl = slope * (alpha - w.zero_lift_angle)
     cd = w.cd0 + cl * cl / (math.pi * w.span_efficiency * aspect)
     qs = 0.5 * rho * speed * speed * w.area

@@ -97,10 +97,9 @@ def test_a_three_engine_apache_flies_an_engine_failure_on_its_two_survivors(env,
         shutil.copy(ASSETS / xml, env / xml)
     forces = env / name / "forces.yaml"
     text = forces.read_text(encoding="utf-8")
-    for old, new in (("  count: {value: 2,", "  count: {value: 3,"),
-                     ("  aeo_engine_limit_pct: {value: 57.0,", "  aeo_engine_limit_pct: {value: 40.0,"),
-                     ("  oei_contingency_pct: {value: 61.0,", "  oei_contingency_pct: {value: 40.0,"),
-                     ("  oei_30min_pct: {value: 57.0,", "  oei_30min_pct: {value: 35.0,")):
+    for key, old, new in (("count", 2, 3), ("aeo_engine_limit_pct", 57.0, 40.0),
+                          ("oei_contingency_pct", 61.0, 40.0), ("oei_30min_pct", 57.0, 35.0)):
+        old, new = f"  {key}: {{value: {old},", f"  {key}: {{value: {new},"
         assert old in text, old
         text = text.replace(old, new)
     forces.write_text(text, encoding="utf-8")
