@@ -11,7 +11,7 @@ import numpy as np
 
 from mjroll import rotor
 from mjroll._jit import JIT_ENABLED
-from mjroll.forces import load_aircraft_data
+from mjroll.aircraft_data import load_aircraft_data
 
 _DATA = load_aircraft_data()   # the bundled AH-64A rotors (assets/apache/forces.yaml)
 MAIN_PARAMS = _DATA.main_rotor

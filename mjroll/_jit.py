@@ -28,7 +28,8 @@ __all__ = ["JIT_ENABLED", "KERNEL_FEEDS", "kernel_sources", "kernel_source_hash"
 
 JIT_ENABLED = False
 
-KERNEL_FEEDS = ("layout.py", "units.py", "rotor_algebra.py", "rotor_params.py")
+KERNEL_FEEDS = ("layout.py", "units.py", "rotor_algebra.py", "rotor_params.py",
+                "airframe_params.py")
 """Files without kernels of their own whose constants the kernels compile in."""
 
 

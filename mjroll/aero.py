@@ -118,12 +118,10 @@ Aeronautics and Flight Mechanics (1979), phi = (16h/b)^2/(1+(16h/b)^2).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from mjroll._jit import njit
-from mjroll.params import parameter
 
 # The lifting surfaces and the wake at the tail live in mjroll.surfaces (split for size); their
 # names are re-exported here so that ``mjroll.aero.surface_force`` and friends still resolve.
@@ -140,46 +138,15 @@ from mjroll.surfaces import (  # noqa: F401  (re-exports)
     wake_velocity, wake_velocity_shaft, wrap_angle,
 )
 
-# ---------------------------------------------------------------------------------------------
-# Fuselage parameter array indices (see FuselageParams).
-FUS_FE = 0            # forward drag area f_e [m^2]
-FUS_F_SIDE = 1        # drag area side-on, beta = 90 deg [m^2]
-FUS_F_VERT = 2        # drag area in vertical flow, alpha = +/-90 deg [m^2]
-FUS_LQ0 = 3           # L/q at alpha = 0 [m^2]
-FUS_LQ_ALPHA = 4      # dL/q / dalpha [m^2/rad]
-FUS_YQ_BETA = 5       # dY/q / dbeta, Y positive to the right [m^2/rad]
-FUS_RQ_BETA = 6       # dR/q / dbeta, rolling right wing down positive [m^3/rad]
-FUS_MQ0 = 7           # M/q at alpha = 0, nose up positive [m^3]
-FUS_MQ_ALPHA = 8      # dM/q / dalpha [m^3/rad]
-FUS_NQ_BETA = 9       # dN/q / dbeta, nose right positive [m^3/rad]
-FUS_NPARAM = 10
-
-# Fuselage output array indices (after FX..MZ).
-FUS_OUT_ALPHA = 6     # [rad]
-FUS_OUT_BETA = 7      # [rad]
-FUS_OUT_DQ = 8        # D/q [m^2]
-FUS_OUT_LQ = 9        # L/q [m^2]
-FUS_OUT_YQ = 10       # Y/q [m^2]
-FUS_OUT_RQ = 11       # R/q [m^3]
-FUS_OUT_MQ = 12       # M/q [m^3]
-FUS_OUT_NQ = 13       # N/q [m^3]
-FUS_OUT_QBAR = 14     # dynamic pressure [Pa]
-FUS_OUT_SIZE = 15
-
-# Download parameter indices (see DownloadParams).
-DL_AREA = 0           # projected area under the wake (fuselage + stub wings + stores) [m^2]
-DL_CD = 1             # vertical drag coefficient of that area [-]
-DL_DEPTH = 2          # depth of the area centroid below the hub along the shaft [m]
-DL_HALF_LENGTH = 3    # fore-aft half-length of the equivalent strip [m]
-DL_NPARAM = 4
-
-# Download output indices: force in shaft axes at the download centroid, then diagnostics.
-DL_OUT_FX, DL_OUT_FY, DL_OUT_FZ = 0, 1, 2
-DL_OUT_FORCE = 3      # download magnitude, positive down [N]
-DL_OUT_K = 4          # k(chi) [-]
-DL_OUT_ETA = 5        # impingement fraction [-]
-DL_OUT_WAKE_SPEED = 6 # k v_i, wake speed at the fuselage before eta [m/s]
-DL_OUT_SIZE = 7
+# The packed arrays' indices and the parameter classes are in mjroll.airframe_params (no numba:
+# validate loads them); the kernels here read the indices as module globals.
+from mjroll.airframe_params import (  # noqa: F401  (kernel constants and data classes)
+    FUS_FE, FUS_F_SIDE, FUS_F_VERT, FUS_LQ0, FUS_LQ_ALPHA, FUS_YQ_BETA, FUS_RQ_BETA, FUS_MQ0,
+    FUS_MQ_ALPHA, FUS_NQ_BETA, FUS_NPARAM, FUS_OUT_ALPHA, FUS_OUT_BETA, FUS_OUT_DQ, FUS_OUT_LQ,
+    FUS_OUT_YQ, FUS_OUT_RQ, FUS_OUT_MQ, FUS_OUT_NQ, FUS_OUT_QBAR, FUS_OUT_SIZE, DL_AREA, DL_CD,
+    DL_DEPTH, DL_HALF_LENGTH, DL_NPARAM, DL_OUT_FX, DL_OUT_FY, DL_OUT_FZ, DL_OUT_FORCE,
+    DL_OUT_K, DL_OUT_ETA, DL_OUT_WAKE_SPEED, DL_OUT_SIZE, DownloadParams, FuselageParams
+)
 
 _PI = math.pi
 
@@ -339,69 +306,6 @@ def download_force(v_i, chi, rho, rotor_radius, p, out):
     out[DL_OUT_K] = k
     out[DL_OUT_ETA] = eta
     out[DL_OUT_WAKE_SPEED] = w
-
-
-# ---------------------------------------------------------------------------------------------
-# Parameter dataclasses (SI; the data file holds suffixed units and the loader converts). Every
-# field is aircraft data from the data file (assets/apache/forces.yaml): none has a default.
-@dataclass(frozen=True)
-class FuselageParams:
-    """ADS-10 fuselage terms, conventional signs (Y right, R right wing down, M nose up, N nose
-    right); the data file's ``fuselage``. ``K_alpha = vertical_drag_area - flat_plate_area``,
-    ``K_beta = side_drag_area - flat_plate_area`` at small angles. Each field's meaning and unit
-    is in its declaration."""
-
-    flat_plate_area: float = parameter("_m2", "forward drag area f_e, D/q at zero incidence [m^2]")
-    side_drag_area: float = parameter("_m2", "drag area side-on, beta = 90 deg [m^2]")
-    vertical_drag_area: float = parameter(
-        "_m2", "drag area in vertical free-stream flow, alpha = +/-90 deg [m^2]")
-    lift_q0: float = parameter("_m2", "L/q at alpha = 0 [m^2]")
-    lift_q_alpha: float = parameter("_m2_per_rad", "lift slope dL/q/dalpha [m^2/rad]")
-    side_q_beta: float = parameter(
-        "_m2_per_rad", "side-force slope dY/q/dbeta [m^2/rad], < 0 (opposes sideslip)")
-    roll_q_beta: float = parameter("_m3_per_rad", "rolling-moment slope dR/q/dbeta [m^3/rad]")
-    pitch_q0: float = parameter("_m3", "M/q at alpha = 0 [m^3]")
-    pitch_q_alpha: float = parameter(
-        "_m3_per_rad", "pitching-moment slope dM/q/dalpha [m^3/rad], > 0 (Munk, unstable)")
-    yaw_q_beta: float = parameter(
-        "_m3_per_rad", "yawing-moment slope dN/q/dbeta [m^3/rad], < 0 (Munk, unstable)")
-
-    def to_array(self) -> np.ndarray:
-        a = np.zeros(FUS_NPARAM)
-        a[FUS_FE] = self.flat_plate_area
-        a[FUS_F_SIDE] = self.side_drag_area
-        a[FUS_F_VERT] = self.vertical_drag_area
-        a[FUS_LQ0] = self.lift_q0
-        a[FUS_LQ_ALPHA] = self.lift_q_alpha
-        a[FUS_YQ_BETA] = self.side_q_beta
-        a[FUS_RQ_BETA] = self.roll_q_beta
-        a[FUS_MQ0] = self.pitch_q0
-        a[FUS_MQ_ALPHA] = self.pitch_q_alpha
-        a[FUS_NQ_BETA] = self.yaw_q_beta
-        return a
-
-
-@dataclass(frozen=True)
-class DownloadParams:
-    """Download (vertical drag in the main-rotor wake); the data file's ``download``.
-
-    Hover OGE download / thrust = ``k(0)^2 area drag_coefficient / (4 pi R^2)``.
-    """
-
-    area: float = parameter(
-        "_m2", "projected area of fuselage, stub wings and stores under the disc [m^2]")
-    drag_coefficient: float = parameter("", "vertical drag coefficient of that area [-]")
-    depth: float = parameter("_m", "depth of the area centroid below the hub along the shaft [m]")
-    half_length: float = parameter(
-        "_m", "fore-aft half-length of the equivalent strip under the disc [m]")
-
-    def to_array(self) -> np.ndarray:
-        a = np.zeros(DL_NPARAM)
-        a[DL_AREA] = self.area
-        a[DL_CD] = self.drag_coefficient
-        a[DL_DEPTH] = self.depth
-        a[DL_HALF_LENGTH] = self.half_length
-        return a
 
 
 # ---------------------------------------------------------------------------------------------

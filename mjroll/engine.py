@@ -83,10 +83,8 @@ s7, s11 gap 9; 14 CFR 1.1 (rated 2.5-min and 30-min OEI power).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from mjroll._jit import njit, py_func
-from mjroll.params import parameter
 
 P0_SL = 101325.0     # [Pa] ISA sea-level pressure
 T0_SL = 288.15       # [K] ISA sea-level temperature
@@ -113,46 +111,7 @@ def lapse_factor(pressure: float, temperature: float, temperature_exponent: floa
     return (pressure / P0_SL) * (temperature / T0_SL) ** (-temperature_exponent)
 
 
-@dataclass(frozen=True)
-class EngineParams:
-    """Engine and drive-train parameters (SI; torque in % of the aircraft's torque scale, whose
-    100 % is ``power_100pct``); the data file's ``engine``. Every field is aircraft data: there
-    are no defaults. Each field's meaning and unit is in its declaration."""
-
-    count: int = parameter(
-        "", "number of engines N [-], a whole number >= 2 (each rating is per engine)",
-        kind="integer")
-    power_100pct: float = parameter("_w", "power at 100 % torque and 100 % Nr [W]")
-    transmission_limit_pct: float = parameter(
-        "", "all-engines total torque limit = takeoff rating [% torque]")
-    aeo_engine_limit_pct: float = parameter(
-        "", "per-engine all-engines limit at SL ISA [% torque]")
-    oei_contingency_pct: float = parameter(
-        "", "one-engine contingency (2.5-min) rating at SL ISA [% torque]")
-    oei_contingency_duration: float = parameter("_s", "contingency time allowed [s]")
-    oei_30min_pct: float = parameter("", "30-min one-engine rating at SL ISA [% torque]")
-    ground_roll_pct: float = parameter("", "commanded ground-roll torque [% torque]")
-    failure_time_constant: float = parameter("_s", "failed-engine torque decay tau_f [s]")
-    oei_rise_time_constant: float = parameter("_s", "surviving-engine rise tau_s [s]")
-    accessory_power: float = parameter("_w", "accessory power [W]")
-    transmission_efficiency: float = parameter("", "transmission efficiency eta [-], in (0, 1]")
-    lapse_temperature_exponent: float = parameter(
-        "", "m in the power lapse delta theta**(-m) [-]")
-    over_torque_tolerance_pct: float = parameter(
-        "", "shortfall below which no over-torque is flagged [% torque]")
-
-    def __post_init__(self):
-        if self.count < 2:
-            raise ValueError(
-                f"count {self.count}: allowed: 2 or more engines (mjroll's takeoffs with a "
-                "failure fly on the engines left; one engine failing is an autorotation, not "
-                "modelled)")
-        if not 0.0 < self.transmission_efficiency <= 1.0:
-            raise ValueError("transmission_efficiency must be in (0, 1]")
-        if self.failure_time_constant <= 0.0 or self.oei_rise_time_constant <= 0.0:
-            raise ValueError("time constants must be > 0")
-        if self.oei_30min_pct > self.oei_contingency_pct:
-            raise ValueError("oei_30min_pct must not exceed oei_contingency_pct")
+from mjroll.aircraft_data import EngineParams  # noqa: E402,F401  (the data file's `engine`)
 
 
 # Packed arrays of the engine kernels (the compiled loop steps them without Python objects):

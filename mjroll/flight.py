@@ -2,7 +2,7 @@
 
 Rotor speed: the rotors turn at ``rotor_speed`` (fraction of 100 % Nr) with
 ``I_R Omega dOmega/dt = P_delivered - P_rotors`` (``I_R`` from the blade data,
-:func:`mjroll.forces.drive_inertias`); the airframe feels the mast torques, aerodynamic torque
+:func:`mjroll.aircraft_data.drive_inertias`); the airframe feels the mast torques, aerodynamic torque
 plus ``I dOmega/dt`` of each rotor, not the aerodynamic torque alone; the governor asks the engines for the rotors'
 power plus ``I_R Omega0^2 nr (1 - nr) / tau_gov`` (restoring 100 % Nr), and the engines deliver
 what they can (:mod:`mjroll.engine`). When the power needed exceeds what is available (after an
@@ -35,11 +35,8 @@ import numpy as np
 
 from mjroll._jit import njit, py_func
 from mjroll.engine import ES_ROTOR_POWER_DELIVERED, Engine, engine_step, torque_gauge
-from mjroll.forces import (
-    CT_COLLECTIVE, CT_LATERAL, CT_LONGITUDINAL, CT_PEDAL, G_S_MAIN, G_S_TAIL, OUT_MAIN_A1,
-    OUT_MAIN_B1, OUT_MAIN_POWER, OUT_TAIL_POWER, ST_OMEGA_MAIN,
-    ST_OMEGA_TAIL, ST_RHO, ST_Z, AircraftData, ForceModel, drive_inertias, flight_wrench,
-)
+from mjroll.forces import CT_COLLECTIVE, CT_LATERAL, CT_LONGITUDINAL, CT_PEDAL, G_S_MAIN, G_S_TAIL, OUT_MAIN_A1, OUT_MAIN_B1, OUT_MAIN_POWER, OUT_TAIL_POWER, ST_OMEGA_MAIN, ST_OMEGA_TAIL, ST_RHO, ST_Z, ForceModel, flight_wrench
+from mjroll.aircraft_data import AircraftData, drive_inertias
 from mjroll.frames import euler_from_rotation, quat_from_euler, rotation_entries
 from mjroll.layout import CONTROLS, FLIGHT_INDEX, FLIGHT_PARAMS, FLIGHT_STATE, OBSERVATION
 from mjroll.types import (

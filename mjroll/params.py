@@ -3,7 +3,7 @@
 The parameter classes of the force models (:class:`mjroll.rotor.RotorParams`,
 :class:`mjroll.aero.SurfaceParams`, :class:`mjroll.engine.EngineParams`, ...) hold aircraft
 data and nothing else, so none of their fields has a default: a value the data file does not
-give is an error (:func:`mjroll.forces.load_aircraft_data`), never a number from the code. Each
+give is an error (:func:`mjroll.aircraft_data.load_aircraft_data`), never a number from the code. Each
 field is declared with :func:`parameter`, which records
 
 - ``unit``: the SI unit suffix of its data-file key (``"_kg_m2"`` for ``flap_inertia``, so the

@@ -278,7 +278,7 @@ def scenario_torques(scenario) -> dict:
     if cls is None or not cls.is_takeoff:
         return {}
     from mjroll.engine import Engine
-    from mjroll.forces import load_aircraft_data
+    from mjroll.aircraft_data import load_aircraft_data
     from mjroll.vehicles import vehicle_spec
 
     air = scenario.environment.atmosphere()

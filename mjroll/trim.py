@@ -38,11 +38,8 @@ import numpy as np
 from mjroll import units
 from mjroll.atmosphere import atmosphere
 from mjroll.engine import Engine, power_to_torque_pct
-from mjroll.forces import (
-    CT_COLLECTIVE, CT_LATERAL, CT_LONGITUDINAL, CT_PEDAL, OUT_FORCE, OUT_MAIN_POWER,
-    OUT_MOMENT, OUT_TAIL_POWER, ST_OMEGA_MAIN, ST_OMEGA_TAIL, ST_P, ST_Q, ST_R, ST_R20, ST_R21,
-    ST_R22, ST_RHO, ST_U, ST_V, ST_W, ST_Z, AircraftData, ForceModel,
-)
+from mjroll.forces import CT_COLLECTIVE, CT_LATERAL, CT_LONGITUDINAL, CT_PEDAL, OUT_FORCE, OUT_MAIN_POWER, OUT_MOMENT, OUT_TAIL_POWER, ST_OMEGA_MAIN, ST_OMEGA_TAIL, ST_P, ST_Q, ST_R, ST_R20, ST_R21, ST_R22, ST_RHO, ST_U, ST_V, ST_W, ST_Z, ForceModel
+from mjroll.aircraft_data import AircraftData
 from mjroll.frames import quat_from_euler, quat_to_matrix
 from mjroll.layout import FORCE_OUT, TRIM_RESIDUAL, TRIM_UNKNOWNS
 
@@ -324,7 +321,8 @@ def _code_hash() -> str:
 
         h = hashlib.sha256()
         here = Path(__file__).resolve().parent
-        for name in ("trim", "forces", "rotor", "rotor_algebra", "aero", "surfaces", "engine",
+        for name in ("trim", "forces", "rotor", "rotor_algebra", "rotor_params", "aero",
+                     "surfaces", "airframe_params", "aircraft_data", "engine",
                      "atmosphere", "vehicle", "gear", "frames", "layout"):
             h.update((here / f"{name}.py").read_bytes())
         _CODE_HASH.append(h.hexdigest())

@@ -519,7 +519,7 @@ class Vehicle:
         The gear parameters in use, with their provenance.
     spec : mjroll.vehicles.VehicleSpec
         The vehicle's manifest: its files, weight and attitude limits, initial controls.
-    aircraft_data : mjroll.forces.AircraftData
+    aircraft_data : mjroll.aircraft_data.AircraftData
         Its force-model data (read on first use).
     """
 
@@ -743,9 +743,9 @@ class Vehicle:
     # ------------------------------------------------------------------ set-up
     @property
     def aircraft_data(self):
-        """The vehicle's force-model data (:func:`mjroll.forces.load_aircraft_data`)."""
+        """The vehicle's force-model data (:func:`mjroll.aircraft_data.load_aircraft_data`)."""
         if self._aircraft_data is None:
-            from mjroll.forces import load_aircraft_data
+            from mjroll.aircraft_data import load_aircraft_data
 
             self._aircraft_data = load_aircraft_data(self.spec.force_data)
         return self._aircraft_data

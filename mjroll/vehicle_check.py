@@ -3,7 +3,7 @@
 :func:`check_vehicle` loads every file of a vehicle's folder with its own loader, each with
 the strict reader and the range checks of the input layer: the manifest and the MJCF names
 (:func:`mjroll.vehicles.vehicle_spec`, :mod:`mjroll.mjcf_contract`), the force data
-(:func:`mjroll.forces.load_aircraft_data`), the gear data (:func:`mjroll.gear.load_gear_data`)
+(:func:`mjroll.aircraft_data.load_aircraft_data`), the gear data (:func:`mjroll.gear.load_gear_data`)
 and the paper pilot's gains (:func:`mjroll.controllers.gains.load_gains`). The first problem is
 raised as the loader's :class:`mjroll.errors.InputDataError` subclass (one line). The same
 loaders run when a vehicle is built for a flight, so what validate accepts, run accepts.
@@ -14,7 +14,7 @@ Layer 4 (beside the force models whose data it loads); never imports mujoco.
 from __future__ import annotations
 
 from mjroll.controllers.gains import load_gains
-from mjroll.forces import check_surface_sites, load_aircraft_data
+from mjroll.aircraft_data import check_surface_sites, load_aircraft_data
 from mjroll.gear import load_gear_data
 from mjroll.mjcf_contract import mjcf_names
 from mjroll.vehicles import VehicleSpec, vehicle_spec
@@ -24,8 +24,8 @@ __all__ = ["check_scenario", "check_vehicle"]
 
 def check_vehicle(name: str) -> VehicleSpec:
     """Load and check the whole vehicle ``name``: its manifest and MJCF names
-    (:func:`vehicle_spec`), its force data (:func:`mjroll.forces.load_aircraft_data`) and the
-    MJCF sites its lifting surfaces name (:func:`mjroll.forces.check_surface_sites`), its gear
+    (:func:`vehicle_spec`), its force data (:func:`mjroll.aircraft_data.load_aircraft_data`) and the
+    MJCF sites its lifting surfaces name (:func:`mjroll.aircraft_data.check_surface_sites`), its gear
     data (:func:`mjroll.gear.load_gear_data`) and the gains file of every pilot it lists
     (the paper pilot's with :func:`mjroll.controllers.gains.load_gains`). Raises the loader's
     :class:`mjroll.errors.InputDataError` subclass (one line) on the first problem; MuJoCo is

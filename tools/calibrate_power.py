@@ -75,7 +75,8 @@ from scipy.optimize import least_squares
 from vehicle_arg import add_vehicle_argument, run, shown
 
 from mjroll import units  # noqa: E402
-from mjroll.forces import OUT_DOWNLOAD, OUT_MAIN_THRUST, load_aircraft_data  # noqa: E402
+from mjroll.forces import OUT_DOWNLOAD, OUT_MAIN_THRUST
+from mjroll.aircraft_data import load_aircraft_data
 from mjroll.trim import Trimmer  # noqa: E402
 from mjroll.vehicle import Vehicle  # noqa: E402
 

@@ -14,9 +14,10 @@ import textwrap
 import numpy as np
 import pytest
 
-from mjroll import aero, forces, rotor, units
+from mjroll import aero, aircraft_data, forces, rotor, units
 from mjroll.config import load_scenario_text
-from mjroll.forces import AircraftDataError, ForceModel, load_aircraft_data
+from mjroll.forces import ForceModel
+from mjroll.aircraft_data import AircraftDataError, load_aircraft_data
 from mjroll.sim import run
 from mjroll.trim import Trimmer
 from mjroll.vehicle import Vehicle
@@ -72,7 +73,7 @@ def test_shaft_tilt_in_the_data_file_matches_the_mjcf(vehicle):
      "main_rotor.ground_effect_model: value 'cerbe_1988'; allowed: cheeseman_bennett_1955, hayden_1976, none"),
 ])
 def test_bad_data_file_names_file_key_and_value(tmp_path, edit, needle):
-    src = forces.default_aircraft_path().read_text()
+    src = aircraft_data.default_aircraft_path().read_text()
     assert edit[0] in src
     path = tmp_path / "bad.yaml"
     path.write_text(src.replace(edit[0], edit[1], 1))
@@ -84,7 +85,7 @@ def test_bad_data_file_names_file_key_and_value(tmp_path, edit, needle):
 
 
 def test_ground_effect_model_in_the_data_file_reaches_the_kernel(tmp_path):
-    src = forces.default_aircraft_path().read_text()
+    src = aircraft_data.default_aircraft_path().read_text()
     path = tmp_path / "hayden.yaml"
     path.write_text(src.replace('ground_effect_model: {value: "cheeseman_bennett_1955"',
                                 'ground_effect_model: {value: "hayden_1976"', 1))

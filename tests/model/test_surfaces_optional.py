@@ -17,7 +17,8 @@ import numpy as np
 import pytest
 
 from mjroll import forces
-from mjroll.forces import AircraftDataError, ForceModel, load_aircraft_data
+from mjroll.forces import ForceModel
+from mjroll.aircraft_data import AircraftDataError, load_aircraft_data
 from mjroll.trim import Trimmer
 from mjroll.units import KT, LB
 from mjroll.vehicle import Vehicle

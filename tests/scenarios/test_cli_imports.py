@@ -86,12 +86,10 @@ def test_cheap_commands_import_no_mujoco(argv):
 @pytest.mark.parametrize("argv", [
     ["scenarios"],
     pytest.param(["validate", "paper_fig5"], marks=pytest.mark.xfail(strict=True, reason=(
-        "validate still imports numba: vehicle_check loads the force and gear data with "
-        "mjroll.forces.load_aircraft_data and mjroll.gear.load_gear_data, whose modules hold "
-        "the njit kernels (and forces imports aero and engine, whose parameter classes sit "
-        "beside their kernels); the pilot no longer does (PaperPilot.check loads its gains "
-        "without its kernels): the loaders and parameter classes must move to numba-free "
-        "modules"))),
+        "validate still imports numba through one module: vehicle_check loads the gear data "
+        "with mjroll.gear.load_gear_data, whose module holds the gear laws' njit kernels (the "
+        "force data, mjroll.aircraft_data, and the pilot, PaperPilot.check, no longer import "
+        "kernels)"))),
 ])
 def test_cheap_commands_import_neither_numba_nor_mujoco(argv):
     got, done = _probe(argv)

@@ -11,19 +11,19 @@ import math
 import pytest
 import yaml
 
-from mjroll import aero, engine, forces, params, rotor
-from mjroll.forces import AircraftDataError, load_aircraft_data
+from mjroll import aero, aircraft_data, engine, params, rotor
+from mjroll.aircraft_data import AircraftDataError, load_aircraft_data
 
 CLASSES = [rotor.RotorParams, rotor.TailFinParams, aero.FuselageParams, aero.DownloadParams,
            aero.SurfaceParams, aero.StabilatorScheduleParams, aero.WakeParams,
-           engine.EngineParams, forces.DriveParams]
+           engine.EngineParams, aircraft_data.DriveParams]
 # the section of the bundled data that fills each class (one of them where several do)
 SECTION_OF = {rotor.RotorParams: "main_rotor", rotor.TailFinParams: "tail_fin",
               aero.FuselageParams: "fuselage", aero.DownloadParams: "download",
               aero.SurfaceParams: "surfaces.fin.params",
               aero.StabilatorScheduleParams: "surfaces.stabilator.schedule",
               aero.WakeParams: "wake", engine.EngineParams: "engine",
-              forces.DriveParams: "drive"}
+              aircraft_data.DriveParams: "drive"}
 
 
 def _part(data, dotted):
@@ -40,7 +40,7 @@ def bundled():
 
 def _write_without(tmp_path, dotted):
     """A copy of the bundled data file without the entry ``section[.sub].key``."""
-    raw = yaml.safe_load(forces.default_aircraft_path().read_text())
+    raw = yaml.safe_load(aircraft_data.default_aircraft_path().read_text())
     *where, key = dotted.split(".")
     sec = raw
     for name in where:
@@ -54,7 +54,7 @@ def _write_without(tmp_path, dotted):
 
 def _write_edited(tmp_path, dotted, value=None, rename=None):
     """A copy with the entry's value replaced, or its key renamed."""
-    raw = yaml.safe_load(forces.default_aircraft_path().read_text())
+    raw = yaml.safe_load(aircraft_data.default_aircraft_path().read_text())
     *where, key = dotted.split(".")
     sec = raw
     for name in where:
@@ -199,7 +199,7 @@ def test_an_unknown_key_or_a_wrong_unit_is_an_error(tmp_path, dotted, rename, ne
 
 
 def test_a_key_given_twice_in_two_units_is_an_error(tmp_path):
-    raw = yaml.safe_load(forces.default_aircraft_path().read_text())
+    raw = yaml.safe_load(aircraft_data.default_aircraft_path().read_text())
     wing = raw["surfaces"]["wing"]
     wing["area_ft2"] = dict(wing["area_m2"], value=64.6)
     path = tmp_path / "twice.yaml"
@@ -210,7 +210,7 @@ def test_a_key_given_twice_in_two_units_is_an_error(tmp_path):
 def test_a_unit_suffix_converts_to_si(tmp_path, bundled):
     """The same quantity in another accepted unit gives the same SI value: 30 ft^2 of fin
     (0.3048^2 m^2/ft^2) written as m^2, and the 150-s contingency stays 150 s."""
-    raw = yaml.safe_load(forces.default_aircraft_path().read_text())
+    raw = yaml.safe_load(aircraft_data.default_aircraft_path().read_text())
     fin = raw["surfaces"]["fin"]
     fin["area_m2"] = dict(fin.pop("area_ft2"), value=30.0 * 0.3048 ** 2)
     path = tmp_path / "si.yaml"

@@ -50,7 +50,7 @@ def test_torque_scale():
 def test_bundled_engine_data_is_the_papers():
     """assets/apache/forces.yaml against the paper: 100 % torque = 2828 shp, P_TO = 100 %, P_OEI =
     61 % = 1725 shp at SL ISA for 2.5 min, P_GR = 50 % ([PAPER] l.163, l.197)."""
-    from mjroll.forces import load_aircraft_data
+    from mjroll.aircraft_data import load_aircraft_data
 
     eng = E.Engine(load_aircraft_data().engine)
     assert eng.params.power_100pct / HP == pytest.approx(2828.0, rel=1e-12)

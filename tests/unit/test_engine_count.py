@@ -19,10 +19,10 @@ import dataclasses
 import pytest
 import yaml
 
-from mjroll import forces
+from mjroll import aircraft_data
 from mjroll._jit import py_func
 from mjroll.engine import ES_POWER_AVAILABLE, Engine, torque_gauge
-from mjroll.forces import AircraftDataError, load_aircraft_data
+from mjroll.aircraft_data import AircraftDataError, load_aircraft_data
 
 
 def _engine(count):
@@ -77,7 +77,7 @@ def test_any_engine_of_n_may_fail_and_no_other():
     (0, "engine.count: value 0; allowed: a whole number > 0"),
 ])
 def test_a_vehicle_with_fewer_than_two_engines_is_refused_in_one_line(tmp_path, value, needle):
-    raw = yaml.safe_load(forces.default_aircraft_path().read_text())
+    raw = yaml.safe_load(aircraft_data.default_aircraft_path().read_text())
     raw["engine"]["count"] = dict(raw["engine"]["count"], value=value)
     path = tmp_path / "forces.yaml"
     path.write_text(yaml.safe_dump(raw, sort_keys=False))

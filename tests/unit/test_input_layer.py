@@ -118,7 +118,7 @@ def _error_classes():
     from mjroll.controllers.gains import PilotGainsError
     from mjroll import chart, cli, executor, optimize, pilots, runway, sweep, vehicles
     from mjroll.config import ScenarioError, YamlTooLargeError
-    from mjroll.forces import AircraftDataError
+    from mjroll.aircraft_data import AircraftDataError
     from mjroll.gear import GearDataError
     from mjroll.mjcf_contract import MjcfNameError
 
@@ -175,11 +175,11 @@ def test_suffix_factors_from_their_definitions():
 
 # ------------------------------------------------------------------ force-data signs
 def test_every_force_parameter_has_a_sign_rule():
-    from mjroll import forces, params
+    from mjroll import aircraft_data, params
 
-    data = forces.load_aircraft_data()
+    data = aircraft_data.load_aircraft_data()
     checked = 0
-    classes = [type(getattr(data, f.name)) for f in dataclasses.fields(forces.AircraftData)
+    classes = [type(getattr(data, f.name)) for f in dataclasses.fields(aircraft_data.AircraftData)
                if f.name not in ("source", "provenance", "surfaces")]
     for surface in data.surfaces.values():  # the lifting surfaces and their schedules
         classes += [type(surface.params), type(surface.schedule or surface.params)]
