@@ -40,7 +40,7 @@ from mjroll.engine import engine_step  # noqa: F401  (documented: inside flight_
 from mjroll.flight import flight_forces, flight_observe
 from mjroll.phases import phases_update
 from mjroll.history import record_row
-from mjroll.vehicle import post_step, pre_step
+from mjroll.gear_kernel import post_step, pre_step
 
 from _benchutil import load_average, machine_line
 

@@ -25,7 +25,9 @@ import mujoco
 import numpy as np
 
 from mjroll import gear, units
-from mjroll.vehicle import SimulationError, Vehicle, assets_dir, strut_kinematics
+from mjroll.gear_kernel import strut_kinematics
+from mjroll.physics_model import assets_dir
+from mjroll.vehicle import SimulationError, Vehicle
 
 ARMS = ("main_arm_left", "main_arm_right", "tail_arm")
 

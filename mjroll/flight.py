@@ -49,7 +49,8 @@ from mjroll.types import (
     O_TORQUE_AVAILABLE, O_WEIGHT_ON_WHEELS, O_WHEEL_MAIN, O_WHEEL_MIN, O_WHEEL_TAIL, O_X, O_Y,
     O_YAW, O_YAW_RATE, Controls, Observation, controls_to_array, obs_to_dataclass,
 )
-from mjroll.vehicle import Vehicle, wheel_height
+from mjroll.gear_kernel import wheel_height
+from mjroll.vehicle import Vehicle
 
 # Packed arrays of the flight kernels (shared with the compiled loop, mjroll.loop), declared in
 # mjroll.layout: fp[FP_*] the constants of the drive, the pilot's view and the wind

@@ -1,8 +1,8 @@
 """Landing-gear force laws: gas/oil shock struts, wheel brakes with an anti-skid limit.
 
-Pure functions (no MuJoCo): :mod:`mjroll.vehicle` evaluates them each step in its compiled
+Pure functions (no MuJoCo): :mod:`mjroll.gear_kernel` evaluates them each step in its compiled
 pre-step kernel and hands the results to MuJoCo as joint stiffness, damping and friction (see
-the vehicle docstring for that mapping). The parameters live in a data file,
+the gear kernel's docstring for that mapping). The parameters live in a data file,
 a vehicle's ``gear.yaml`` (``assets/apache/gear.yaml``), read by :func:`load_gear_data`.
 
 Strut (one per gear leg, acting along the strut axis between the fuselage and the trailing

@@ -9,8 +9,8 @@ functions' plain-Python bodies (the first row of every run, the rows of the proc
 the compiled loop does not fly), so a history never mixes two writers.
 
 Every formula is the one the rest of mjroll uses: the attitude
-(:func:`mjroll.frames.euler_angles`), the wheel height (:func:`mjroll.vehicle.wheel_height`),
-the strut stroke (:func:`mjroll.vehicle.strut_stroke`), the torque gauge
+(:func:`mjroll.frames.euler_angles`), the wheel height (:func:`mjroll.gear_kernel.wheel_height`),
+the strut stroke (:func:`mjroll.gear_kernel.strut_stroke`), the torque gauge
 (:func:`mjroll.engine.torque_gauge`).
 """
 
@@ -28,7 +28,7 @@ from mjroll.forces import (
 from mjroll.frames import euler_angles
 from mjroll.layout import HISTORY
 from mjroll.types import K_COLLECTIVE, K_LATERAL, K_LONGITUDINAL, K_PEDAL
-from mjroll.vehicle import strut_stroke, wheel_height
+from mjroll.gear_kernel import strut_stroke, wheel_height
 
 globals().update(HISTORY.constants())
 

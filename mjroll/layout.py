@@ -393,7 +393,7 @@ CHECK_STATE = Layout("check state", (
     ("landing_peak", 3),      # peak tyre loads of a rejected takeoff's landing impact [N]
 ), prefix="CS_", size_const="N_CS")
 
-# The gear kernel (mjroll.vehicle): per-strut parameter rows, MuJoCo address rows, geometry
+# The gear kernel (mjroll.gear_kernel): per-strut parameter rows, MuJoCo address rows, geometry
 # rows (strut top relative to the arm hinge, strut bottom in the arm frame, arm hinge in the
 # fuselage frame, arm centre of mass and wheel centre in the arm frame) and scalars.
 STRUT_PARAMS = Layout("strut parameters", (

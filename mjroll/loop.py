@@ -16,7 +16,7 @@ What runs inside
 ----------------
 Every kernel is the one the Python objects use (single source):
 :func:`mjroll.flight.flight_forces` (force model, engines, rotor speed),
-:func:`mjroll.vehicle.pre_step`/:func:`~mjroll.vehicle.post_step` (wrench flush, gas
+:func:`mjroll.gear_kernel.pre_step`/:func:`~mjroll.gear_kernel.post_step` (wrench flush, gas
 struts, brakes; MuJoCo warnings and non-finite states), :func:`mjroll.flight.flight_observe`,
 :func:`mjroll.phases.phases_update`, :func:`checks` (the takeoff's own outcomes),
 :func:`mjroll.history.record_row` (the history's one writer) and the pilot. Their arguments
@@ -73,7 +73,7 @@ from mjroll.types import (
     C_HOLD, C_TORQUE, O_AIRSPEED, O_DT, O_PITCH, O_ROLL, O_ROTOR_SPEED, O_TORQUE_AVAILABLE,
     O_WHEEL_MIN, O_X, O_Y,
 )
-from mjroll.vehicle import post_step, pre_step
+from mjroll.gear_kernel import post_step, pre_step
 
 # ------------------------------------------------------------------ MuJoCo's mj_step and the pilot
 # How MuJoCo is reached (the C mj_step at its address, or mujoco.mj_step from Python) is
@@ -166,7 +166,7 @@ class RunState(NamedTuple):
 
     The tuple fields are argument packs of the kernels the loop calls: ``mj`` is ``(qpos,
     qvel, geom_xpos, geom_xmat, warning_number)``; ``pre`` the arguments of
-    :func:`mjroll.vehicle.pre_step`; ``post_rest`` those of :func:`mjroll.vehicle.post_step`
+    :func:`mjroll.gear_kernel.pre_step`; ``post_rest`` those of :func:`mjroll.gear_kernel.post_step`
     after the warning counters; ``forces`` those of :func:`mjroll.flight.flight_forces`;
     ``observe_rest`` those of :func:`mjroll.flight.flight_observe` after ``(obs, t, x0, y0)``;
     ``rec_ground`` and ``rec_flight`` those of :func:`mjroll.history.record_ground` after

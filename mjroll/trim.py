@@ -337,7 +337,7 @@ def cached_derived_speeds(vehicle, data, gross_mass, pressure_altitude, temperat
     they depend on: the force-model data, the vehicle's MJCF and gear data, the weight,
     pressure altitude and temperature, and the source of the modules that compute them. It
     lives in this process and, as one small JSON file per key, in the cache folder of
-    :func:`mjroll.vehicle._cache_dir` (``MJROLL_CACHE_DIR``; ``MJROLL_NO_CACHE=1`` turns
+    :func:`mjroll.physics_model._cache_dir` (``MJROLL_CACHE_DIR``; ``MJROLL_NO_CACHE=1`` turns
     both off). A failed trim is not cached (it raises each time). A cache file that is not
     exactly these keys with finite numbers is ignored and rewritten.
     """
@@ -345,7 +345,7 @@ def cached_derived_speeds(vehicle, data, gross_mass, pressure_altitude, temperat
     import json
     import os
 
-    from mjroll.vehicle import _cache_dir
+    from mjroll.physics_model import _cache_dir
 
     off = bool(os.environ.get("MJROLL_NO_CACHE"))
     h = hashlib.sha256()

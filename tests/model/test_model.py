@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from mjroll import units
-from mjroll.vehicle import FUSELAGE_SITES, WHEELS, Vehicle, assets_dir
+from mjroll.physics_model import assets_dir
+from mjroll.vehicle import FUSELAGE_SITES, WHEELS, Vehicle
 
 
 @pytest.fixture(scope="module")

@@ -24,7 +24,8 @@ LAYERS = {
     "outputs": 3,  # output files and provenance: beside the configuration (sim.py writes)
     "rotor": 4, "rotor_algebra": 4, "aero": 4, "gear": 4, "engine": 4, "forces": 4,
     "vehicle_check": 4, "runnable": 4,  # what validate and run refuse before simulating
-    "vehicle": 5, "mjstep": 5,
+    "gear_kernel": 4,  # the compiled gear laws over packed arrays (no MuJoCo)
+    "vehicle": 5, "mjstep": 5, "physics_model": 5,
     # the aircraft in one state (trim, its speeds) and the logic read each step
     "flight": 6, "trim": 6, "speeds": 6, "phases": 6, "metrics": 6, "history": 6,
     # the takeoff: the loop and the simulation (and the forks of a simulation)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from mjroll import engine, flight, forces, frames, layout, loop, phases, types, vehicle
+from mjroll import engine, flight, forces, frames, gear_kernel, layout, loop, phases, types, vehicle
 from mjroll._jit import py_func
 
 
@@ -123,8 +123,8 @@ def test_euler_angles_of_a_hand_built_rotation():
 def test_wheel_height_of_a_written_geometry():
     """A wheel centre 0.30 m above the runway with a 0.32-m tyre is deflected by 2 cm."""
     site_xpos = np.array([[0.0, 0.0, 5.0], [1.0, 2.0, 0.30], [4.0, 0.0, 1.25]])
-    assert vehicle.wheel_height(site_xpos, 1, 0.32) == pytest.approx(-0.02, abs=1e-15)
-    assert py_func(vehicle.wheel_height)(site_xpos, 2, 0.25) == pytest.approx(1.0, abs=1e-15)
+    assert gear_kernel.wheel_height(site_xpos, 1, 0.32) == pytest.approx(-0.02, abs=1e-15)
+    assert py_func(gear_kernel.wheel_height)(site_xpos, 2, 0.25) == pytest.approx(1.0, abs=1e-15)
 
 
 def test_torque_gauge_is_power_over_the_100_percent_power_at_this_rotor_speed():
