@@ -229,16 +229,16 @@
       strut load, 46.93 kN, sits at this 40 % stroke). The tendon range stops the strut at
       full extension (stroke 0) and full compression (stroke 0.305 m).
       -->
-      <body name="main_arm_left" pos="2.82182 1.015 -0.8515">
+      <body name="arm_left" pos="2.82182 1.015 -0.8515">
         <inertial pos="-0.45 0 -0.26" mass="40" diaginertia="0.5 4.0 4.0"/>
-        <joint name="main_arm_left" class="arm_hinge"/>
+        <joint name="arm_left" class="arm_hinge"/>
         <site name="strut_bottom_left" pos="-0.69282 0 -0.4" size="0.03" group="4"/>
         <geom name="vis_arm_left" class="visual_dark" type="capsule" fromto="0 -0.21 0 -0.866025 -0.21 -0.5" size="0.09"/>
         <geom name="vis_axle_left" class="visual_dark" type="capsule" fromto="-0.866025 -0.21 -0.5 -0.866025 0 -0.5" size="0.06"/>
         <geom name="vis_strut_rod_left" class="visual_metal" type="cylinder" fromto="-0.69282 -0.21 -0.4 -0.69282 -0.21 0.05" size="0.05"/>
-        <body name="main_wheel_left" pos="-0.866025 0 -0.5">
+        <body name="wheel_left" pos="-0.866025 0 -0.5">
           <inertial pos="0 0 0" mass="30" diaginertia="0.8 1.36 0.8"/>
-          <joint name="main_wheel_left" class="wheel_spin"/>
+          <joint name="wheel_left" class="wheel_spin"/>
           <site name="touch_left" type="sphere" size="0.346" group="4"/>
           <geom name="tire_left" class="wheel" size="0.301" solref="-3770.99 -12.9291"/>
           <geom name="vis_wheel_left" class="visual_dark" type="cylinder" size="0.301 0.11" euler="1.5707963 0 0"/>
@@ -246,16 +246,16 @@
         </body>
         <site name="wheel_left" pos="-0.866025 0 -0.5" size="0.04" group="4"/>
       </body>
-      <body name="main_arm_right" pos="2.82182 -1.015 -0.8515">
+      <body name="arm_right" pos="2.82182 -1.015 -0.8515">
         <inertial pos="-0.45 0 -0.26" mass="40" diaginertia="0.5 4.0 4.0"/>
-        <joint name="main_arm_right" class="arm_hinge"/>
+        <joint name="arm_right" class="arm_hinge"/>
         <site name="strut_bottom_right" pos="-0.69282 0 -0.4" size="0.03" group="4"/>
         <geom name="vis_arm_right" class="visual_dark" type="capsule" fromto="0 0.21 0 -0.866025 0.21 -0.5" size="0.09"/>
         <geom name="vis_axle_right" class="visual_dark" type="capsule" fromto="-0.866025 0.21 -0.5 -0.866025 0 -0.5" size="0.06"/>
         <geom name="vis_strut_rod_right" class="visual_metal" type="cylinder" fromto="-0.69282 0.21 -0.4 -0.69282 0.21 0.05" size="0.05"/>
-        <body name="main_wheel_right" pos="-0.866025 0 -0.5">
+        <body name="wheel_right" pos="-0.866025 0 -0.5">
           <inertial pos="0 0 0" mass="30" diaginertia="0.8 1.36 0.8"/>
-          <joint name="main_wheel_right" class="wheel_spin"/>
+          <joint name="wheel_right" class="wheel_spin"/>
           <site name="touch_right" type="sphere" size="0.346" group="4"/>
           <geom name="tire_right" class="wheel" size="0.301" solref="-3770.99 -12.9291"/>
           <geom name="vis_wheel_right" class="visual_dark" type="cylinder" size="0.301 0.11" euler="1.5707963 0 0"/>
@@ -274,18 +274,18 @@
       (E), static 40 % = 0.08 m: 0.5253 m long at static, 0.6053 m fully extended; gas
       spring, orifice and seal friction [GEAR] strut_tail (static strut load 21.23 kN).
       -->
-      <body name="tail_arm" pos="-8.14271 0 -1.11985">
+      <body name="arm_tail" pos="-8.14271 0 -1.11985">
         <inertial pos="-0.25 0 -0.17" mass="20" diaginertia="0.2 0.8 0.8"/>
-        <joint name="tail_arm" class="arm_hinge"/>
+        <joint name="arm_tail" class="arm_hinge"/>
         <site name="strut_bottom_tail" pos="-0.39321 0 -0.27533" size="0.03" group="4"/>
         <geom name="vis_tail_arm_left" class="visual_dark" type="capsule" fromto="0 0.13 0 -0.491491 0.13 -0.344146" size="0.05"/>
         <geom name="vis_tail_arm_right" class="visual_dark" type="capsule" fromto="0 -0.13 0 -0.491491 -0.13 -0.344146" size="0.05"/>
         <geom name="vis_tail_arm_bridge" class="visual_dark" type="capsule" fromto="-0.39321 -0.13 -0.27533 -0.39321 0.13 -0.27533" size="0.04"/>
         <geom name="vis_tail_axle" class="visual_dark" type="capsule" fromto="-0.491491 -0.13 -0.344146 -0.491491 0.13 -0.344146" size="0.035"/>
         <geom name="vis_tail_strut_rod" class="visual_metal" type="cylinder" fromto="-0.39321 0 -0.27533 -0.39321 0 0.12" size="0.045"/>
-        <body name="tail_wheel" pos="-0.491491 0 -0.344146">
+        <body name="wheel_tail" pos="-0.491491 0 -0.344146">
           <inertial pos="0 0 0" mass="10" diaginertia="0.08 0.13 0.08"/>
-          <joint name="tail_wheel" class="wheel_spin"/>
+          <joint name="wheel_tail" class="wheel_spin"/>
           <site name="touch_tail" type="sphere" size="0.183" group="4"/>
           <geom name="tire_tail" class="wheel" size="0.159" solref="-7108.67 -17.7717"/>
           <geom name="vis_wheel_tail" class="visual_dark" type="cylinder" size="0.159 0.07" euler="1.5707963 0 0"/>

@@ -28,8 +28,9 @@ from mjroll import gear, units
 from mjroll.gear_kernel import strut_kinematics
 from mjroll.physics_model import assets_dir
 from mjroll.vehicle import SimulationError, Vehicle
+from mjroll.vehicles import DEFAULT_VEHICLE, vehicle_spec
 
-ARMS = ("main_arm_left", "main_arm_right", "tail_arm")
+ARMS = ("arm_left", "arm_right", "arm_tail")
 
 
 def hinge_drop(sink_rate, dt, integrator, duration=1.5):
@@ -58,7 +59,7 @@ def held_drop(sink_rate, dt, integrator, duration=1.5):
     d.qpos[:] = v.data.qpos
     d.qvel[:] = v.data.qvel
     data = gear.load_gear_data()
-    struts = (data.strut_main, data.strut_main, data.strut_tail)
+    struts = [data.struts[w.strut] for w in vehicle_spec(DEFAULT_VEHICLE).wheels]
     geometry = []
     for k, w in enumerate(("left", "right", "tail")):
         jnt = m.joint(ARMS[k]).id

@@ -68,8 +68,8 @@ def flight_forces(ctl, brakes, fm_state, fm_controls, fp, fs, ep, es, moment_acc
     """One step of :meth:`Flight.apply_forces` on packed arrays: the controls to the force
     model, the fused force kernel (``fw``: the arguments of
     :func:`mjroll.forces.flight_wrench`), the engines and the rotor speed."""
-    brakes[0] = ctl[K_BRAKE]
-    brakes[1] = ctl[K_BRAKE]
+    for j in range(brakes.shape[0]):   # every braked wheel gets the pilot's one command
+        brakes[j] = ctl[K_BRAKE]
     fm_controls[CT_COLLECTIVE] = ctl[K_COLLECTIVE]
     fm_controls[CT_LONGITUDINAL] = ctl[K_LONGITUDINAL]
     fm_controls[CT_LATERAL] = ctl[K_LATERAL]
@@ -99,9 +99,13 @@ def flight_forces(ctl, brakes, fm_state, fm_controls, fp, fs, ep, es, moment_acc
 
 
 @njit
-def flight_observe(obs, t, x0, y0, qpos, qvel, out, fp, fs, fi, site_xpos, sensordata, ep, es):
+def flight_observe(obs, t, x0, y0, qpos, qvel, out, fp, fs, fi, site_xpos, sensordata, ep, es,
+                   wheel_site, touch, radii, wheel_main):
     """Fill the packed observation from the state after a physics step (see
-    :meth:`Flight.observe`)."""
+    :meth:`Flight.observe`). The wheels (any number): their MuJoCo site ids ``wheel_site``,
+    touch-sensor addresses ``touch``, tyre radii ``radii`` [m] and ``wheel_main`` (1 for a
+    wheel of role ``main``, else 0); ``wheel_height_main`` is the lowest main wheel's height,
+    ``wheel_height_tail`` the lowest of the others'."""
     rq, rv = fi[FI_RQ], fi[FI_RV]
     x, y = qpos[rq], qpos[rq + 1]
     vx, vy, vz = qvel[rv], qvel[rv + 1], qvel[rv + 2]
@@ -140,15 +144,20 @@ def flight_observe(obs, t, x0, y0, qpos, qvel, out, fp, fs, fi, site_xpos, senso
     fs[FS_PREV_VX] = vx
     fs[FS_HAS_PREV] = 1.0
     obs[O_ACCEL] = fs[FS_ACCEL]
-    h0 = wheel_height(site_xpos, fi[FI_WHEEL_SITE], fp[FP_RADII])
-    h1 = wheel_height(site_xpos, fi[FI_WHEEL_SITE + 1], fp[FP_RADII + 1])
-    h2 = wheel_height(site_xpos, fi[FI_WHEEL_SITE + 2], fp[FP_RADII + 2])
-    hm = h0 if h0 < h1 else h1
+    hm = math.inf
+    ht = math.inf
+    load = 0.0
+    for k in range(wheel_site.shape[0]):
+        h = wheel_height(site_xpos, wheel_site[k], radii[k])
+        if wheel_main[k] != 0:
+            if h < hm:
+                hm = h
+        elif h < ht:
+            ht = h
+        load += sensordata[touch[k]]
     obs[O_WHEEL_MAIN] = hm
-    obs[O_WHEEL_TAIL] = h2
-    obs[O_WHEEL_MIN] = hm if hm < h2 else h2
-    load = (sensordata[fi[FI_TOUCH]] + sensordata[fi[FI_TOUCH + 1]]
-            + sensordata[fi[FI_TOUCH + 2]])
+    obs[O_WHEEL_TAIL] = ht
+    obs[O_WHEEL_MIN] = hm if hm < ht else ht
     obs[O_ON_GROUND] = 1.0 if load > 0.0 else 0.0
     obs[O_WEIGHT_ON_WHEELS] = load * fp[FP_INV_WEIGHT]
     nr = fs[FS_NR]
@@ -212,14 +221,11 @@ class Flight:
         fp[FP_DT] = self.dt
         fp[FP_SHAFT:FP_SHAFT + 9] = g[G_S_MAIN:G_S_MAIN + 9]  # body->shaft rows
         fp[FP_WIND:FP_WIND + 3] = self.wind
-        fp[FP_RADII:FP_RADII + 3] = vehicle.tire_radii
         fp[FP_INV_WEIGHT] = 1.0 / vehicle.weight
         self.fs = FLIGHT_STATE.zeros()
         self.fs[FS_NR] = 1.0
         self.fi = FLIGHT_INDEX.zeros()
         vk = vehicle.kernels()
-        self.fi[FI_WHEEL_SITE:FI_WHEEL_SITE + 3] = vk.wheel_sites
-        self.fi[FI_TOUCH:FI_TOUCH + 3] = vk.touch_adr
         self.fi[FI_RQ], self.fi[FI_RV] = vk.root_qpos, vk.root_dof
         d = vehicle.data
         m = self.model
@@ -235,7 +241,8 @@ class Flight:
                             self.fs, self.engine.p, self.engine.s, vk.moment_body, m.out,
                             self.wrench_args)
         self.observe_args = (d.qpos, d.qvel, m.out, self.fp, self.fs, self.fi, d.site_xpos,
-                             d.sensordata, self.engine.p, self.engine.s)
+                             d.sensordata, self.engine.p, self.engine.s, vk.wheel_sites,
+                             vk.touch_adr, vk.wheel_radii, vk.wheel_main)
 
     @property
     def rotor_speed(self) -> float:

@@ -4,6 +4,10 @@ Pure functions (no MuJoCo): :mod:`mjroll.gear_kernel` evaluates them each step i
 pre-step kernel and hands the results to MuJoCo as joint stiffness, damping and friction (see
 the gear kernel's docstring for that mapping). The parameters live in a data file,
 a vehicle's ``gear.yaml`` (``assets/apache/gear.yaml``), read by :func:`load_gear_data`.
+Its strut types are its sections ``strut_<type>`` (each wheel of the vehicle manifest's
+``wheels`` list names one with ``strut: <type>``), its tyre landing limits the keys
+``limits.tire_load_<type>_lbf`` (a wheel's ``tire: <type>``); :func:`check_wheels` refuses a
+wheel list and gear data that do not match.
 
 Strut (one per gear leg, acting along the strut axis between the fuselage and the trailing
 arm; stroke ``s`` [m] from full extension, ``s_dot`` [m/s] > 0 compressing):
@@ -244,16 +248,14 @@ class GearLimits:
     """What the gear takes in a landing: above either, a touchdown is a hard landing."""
 
     touchdown_sink_rate: float  # [m/s]
-    tire_load_main: float  # [N] peak load on one main tyre
-    tire_load_tail: float  # [N] peak load on the tail tyre
+    tire_load: dict  # [N] peak load on one tyre, per tyre type (limits.tire_load_<type>_lbf)
 
 
 @dataclass(frozen=True)
 class GearData:
     """Every gear parameter with where it came from (``provenance``: ``section.key`` -> entry)."""
 
-    strut_main: StrutParams
-    strut_tail: StrutParams
+    struts: dict  # strut type -> StrutParams (the file's sections strut_<type>)
     brakes: BrakeParams
     runway: RunwayParams
     limits: GearLimits
@@ -273,9 +275,11 @@ _STRUT_KEYS = {
     "orifice_relief_force_n": ("orifice_relief_force", 1.0, 1.0, 1e7),
     "seal_friction_n": ("seal_friction", 1.0, 0.0, 1e5),
 }
+STRUT_PREFIX = "strut_"
+"""A section ``strut_<type>`` declares the strut type ``<type>`` a wheel names (``strut:``)."""
+TIRE_LOAD_KEY = "tire_load_{}_lbf"
+"""``limits.tire_load_<type>_lbf``: the landing limit of the tyre type ``<type>``."""
 _SECTIONS = {
-    "strut_main": (_STRUT_KEYS, StrutParams),
-    "strut_tail": (_STRUT_KEYS, StrutParams),
     "brakes": ({
         "max_torque_n_m": ("max_torque", 1.0, 0.0, 1e6),
         "antiskid_efficiency": ("antiskid_efficiency", 1.0, 0.05, 1.0),
@@ -289,10 +293,9 @@ _SECTIONS = {
     }, RunwayParams),
     "limits": ({
         "touchdown_sink_rate_ft_s": ("touchdown_sink_rate", _si("_ft_s"), 1.0, 50.0),
-        "tire_load_main_lbf": ("tire_load_main", _si("_lbf"), 1e2, 1e6),
-        "tire_load_tail_lbf": ("tire_load_tail", _si("_lbf"), 1e2, 1e6),
     }, GearLimits),
 }
+_TIRE_LOAD = (_si("_lbf"), 1e2, 1e6)   # factor into SI, lowest and highest allowed
 
 
 def default_gear_path() -> Path:
@@ -341,40 +344,106 @@ def load_gear_data(path=None) -> GearData:
     return _load_gear_data(str(path), stamp)
 
 
+def _number(path, where, entry, provenance, factor, lo, hi):
+    value = _entry(path, where, entry, provenance)
+    if (isinstance(value, bool) or not isinstance(value, (int, float))
+            or not math.isfinite(value) or not lo <= value <= hi):
+        raise GearDataError(f"{path}: {where} = {value!r}: allowed a number from "
+                            f"{lo:g} to {hi:g}")
+    return float(value) * factor
+
+
+def _section(path, section, sec, keys, provenance, extra=()):
+    """The SI values of one section's declared keys (``extra``: more keys it may hold)."""
+    for key in sec:
+        if key not in keys and key not in extra:
+            raise GearDataError(f"{path}: {section}.{key}: unknown key{_nearest(key, keys)}")
+    kwargs = {}
+    for key, (name, factor, lo, hi) in keys.items():
+        where = f"{section}.{key}"
+        if key not in sec:
+            raise GearDataError(f"{path}: {where}: missing")
+        kwargs[name] = _number(path, where, sec[key], provenance, factor, lo, hi)
+    return kwargs
+
+
 @functools.lru_cache(maxsize=16)
 def _load_gear_data(name: str, stamp: int) -> GearData:
     path = Path(name)
     raw = yamlio.read_yaml(path, str(path), GearDataError)
+    allowed = ", ".join(list(_SECTIONS) + [f"{STRUT_PREFIX}<type>"])
     if not isinstance(raw, dict):
-        raise GearDataError(f"{path}: expected a mapping of sections {', '.join(_SECTIONS)}")
+        raise GearDataError(f"{path}: expected a mapping of sections {allowed}")
     for section in raw:
-        if section not in _SECTIONS:
-            raise GearDataError(f"{path}: {section}: unknown section{_nearest(section, _SECTIONS)}")
+        if section not in _SECTIONS and not str(section).startswith(STRUT_PREFIX):
+            raise GearDataError(f"{path}: {section}: unknown section"
+                                f"{_nearest(str(section), list(_SECTIONS))} (allowed: {allowed})")
     provenance: dict = {}
     built = {}
     for section, (keys, cls) in _SECTIONS.items():
         sec = raw.get(section)
         if not isinstance(sec, dict):
             raise GearDataError(f"{path}: {section}: missing section (or not a mapping)")
-        for key in sec:
-            if key not in keys:
-                raise GearDataError(f"{path}: {section}.{key}: unknown key{_nearest(key, keys)}")
-        kwargs = {}
-        for key, (name, factor, lo, hi) in keys.items():
-            where = f"{section}.{key}"
-            if key not in sec:
-                raise GearDataError(f"{path}: {where}: missing")
-            value = _entry(path, where, sec[key], provenance)
-            if (isinstance(value, bool) or not isinstance(value, (int, float))
-                    or not math.isfinite(value) or not lo <= value <= hi):
-                raise GearDataError(f"{path}: {where} = {value!r}: allowed a number from "
-                                    f"{lo:g} to {hi:g}")
-            kwargs[name] = float(value) * factor
+        extra = [k for k in sec if section == "limits" and _tire_type(k) is not None]
+        kwargs = _section(path, section, sec, keys, provenance, extra)
+        if section == "limits":
+            kwargs["tire_load"] = {_tire_type(k): _number(path, f"limits.{k}", sec[k],
+                                                          provenance, *_TIRE_LOAD)
+                                   for k in extra}
         built[section] = cls(**kwargs)
-    for section in ("strut_main", "strut_tail"):
-        s = built[section]
+    struts = {}
+    for section in raw:
+        if not section.startswith(STRUT_PREFIX):
+            continue
+        sec = raw[section]
+        if not isinstance(sec, dict):
+            raise GearDataError(f"{path}: {section}: not a mapping of strut data")
+        s = StrutParams(**_section(path, section, sec, _STRUT_KEYS, provenance))
         if not s.preload_pressure > SEA_LEVEL_PRESSURE:
             raise GearDataError(f"{path}: {section}.preload_pressure_pa = {s.preload_pressure:g}: "
                                 f"allowed above the ambient {SEA_LEVEL_PRESSURE:g} Pa")
-    return GearData(built["strut_main"], built["strut_tail"], built["brakes"], built["runway"],
-                    built["limits"], source=str(path), provenance=provenance)
+        struts[section[len(STRUT_PREFIX):]] = s
+    if not struts:
+        raise GearDataError(f"{path}: no strut section: allowed one {STRUT_PREFIX}<type> section "
+                            "per strut type the vehicle's wheels name")
+    return GearData(struts, built["brakes"], built["runway"], built["limits"],
+                    source=str(path), provenance=provenance)
+
+
+def _tire_type(key):
+    """The tyre type of a ``limits`` key ``tire_load_<type>_lbf`` (None if it is not one)."""
+    head, tail = TIRE_LOAD_KEY.split("{}")
+    key = str(key)
+    if key.startswith(head) and key.endswith(tail) and len(key) > len(head) + len(tail):
+        return key[len(head):-len(tail)]
+    return None
+
+
+def check_wheels(gear_data: GearData, spec) -> None:
+    """Refuse a vehicle whose wheels (``spec.wheels``, its manifest's list) and gear data do
+    not match: a wheel naming a strut type the gear data lacks, a tyre type without a landing
+    limit, or a strut section no wheel uses (a typo). One line naming the file, the key, the
+    value and what is allowed."""
+    for i, w in enumerate(spec.wheels):
+        if w.strut not in gear_data.struts:
+            raise GearDataError(
+                f"{spec.manifest}: wheels[{i}].strut = {w.strut!r}: allowed a strut type of "
+                f"{gear_data.source} ({', '.join(sorted(gear_data.struts))}: its sections "
+                f"{STRUT_PREFIX}<type>)")
+        if w.tire not in gear_data.limits.tire_load:
+            raise GearDataError(
+                f"{spec.manifest}: wheels[{i}].tire = {w.tire!r}: {gear_data.source} has no "
+                f"limits.{TIRE_LOAD_KEY.format(w.tire)} (allowed: "
+                f"{', '.join(sorted(gear_data.limits.tire_load)) or 'none'})")
+    used = {w.strut for w in spec.wheels}
+    for name in gear_data.struts:
+        if name not in used:
+            raise GearDataError(
+                f"{gear_data.source}: {STRUT_PREFIX}{name}: no wheel of {spec.manifest} uses "
+                f"this strut type (allowed: {', '.join(sorted(used))})")
+    tires = {w.tire for w in spec.wheels}
+    for name in gear_data.limits.tire_load:
+        if name not in tires:
+            raise GearDataError(
+                f"{gear_data.source}: limits.{TIRE_LOAD_KEY.format(name)}: no wheel of "
+                f"{spec.manifest} has this tyre type (allowed: {', '.join(sorted(tires))})")

@@ -25,8 +25,9 @@ laws of :mod:`mjroll.gear` into MuJoCo parameters, from ``qpos``/``qvel`` direct
   4 ms the hinge law is within 0.5 % (RK4) and 3.3 % (Euler) of the peak loads and strokes,
   the held force 2 % and 3 %; at 8 ms Euler with the hinge law stays within 3 %, the held
   force is 60-150 % off.
-* Brakes: the braking force at each main tyre's contact point, along the wheel heading,
-  applied to the trailing arm (which carries the brake), is the elasto-plastic law of
+* Brakes: the braking force at each braked tyre's contact point (the wheels the vehicle's
+  ``wheels`` list marks ``braked``; ``brake_command[j]`` is the j-th braked wheel's), along
+  the wheel heading, applied to the trailing arm (which carries the brake), is the elasto-plastic law of
   :func:`mjroll.gear.brake_force` capped at ``min(b T_max, eta mu N rho) / rho``, with the
   pilot's command ``b`` from :attr:`Vehicle.brake_command`, the tyre load ``N`` of the
   previous step (touch sensors) and the anti-skid efficiency ``eta``. It holds a stopped
@@ -81,7 +82,7 @@ class GearGeometry:
 
 # Packed buffers of the gear kernel (one array each, so a step passes few arguments), declared
 # in mjroll.layout: per-strut parameter rows (strut_params[k, _SP_*], STRUT_PARAMS); index rows
-# (index[_IX_*, k], k over WHEELS: MuJoCo addresses of the gear, GEAR_INDEX); geometry rows
+# (index[_IX_*, k], k over the vehicle's wheels: MuJoCo addresses of the gear, GEAR_INDEX); geometry rows
 # (geometry[_GE_*, k, xyz] [m]: strut top relative to the arm hinge (hinge parent frame),
 # strut bottom (arm frame), arm hinge in the fuselage frame, arm centre of mass (arm frame),
 # wheel centre (arm frame), GEAR_GEOMETRY); scalar parameters (params[_PA_*], GEAR_PARAMS;
@@ -183,7 +184,10 @@ def _gear_update(qpos, qvel, rq, rv, sensordata, site_xpos, qfrc, xfrc, jnt_stif
     hx = r00 / norm
     hy = r10 / norm
     wx, wy, wz = qvel[rv + 3], qvel[rv + 4], qvel[rv + 5]
-    for k in range(brake_command.shape[0]):
+    for k in range(wheel_radius.shape[0]):
+        j = index[_IX_BRAKE, k]
+        if j < 0:
+            continue
         # Wheel centre, and wheel centre relative to the arm's centre of mass, in the
         # fuselage frame, from the arm angle.
         theta = qpos[index[_IX_ARM_QPOS, k]]
@@ -212,10 +216,10 @@ def _gear_update(qpos, qvel, rq, rv, sensordata, site_xpos, qfrc, xfrc, jnt_stif
             rho = radius
         if rho < 0.1 * radius:
             rho = 0.1 * radius
-        capacity = brake_torque(brake_command[k], params[_PA_BRAKE_TORQUE],
+        capacity = brake_torque(brake_command[j], params[_PA_BRAKE_TORQUE],
                                 params[_PA_RUNWAY_MU], params[_PA_ANTISKID],
                                 sensordata[index[_IX_TOUCH, k]], rho) / rho
-        force, brake_deflection[k] = brake_force(brake_deflection[k], speed, params[_PA_DT],
+        force, brake_deflection[j] = brake_force(brake_deflection[j], speed, params[_PA_DT],
                                                  capacity, params[_PA_FORE_AFT_K],
                                                  params[_PA_FORE_AFT_C])
         fx = force * hx
@@ -298,6 +302,7 @@ class VehicleKernels(NamedTuple):
     root_dof: int
     wheel_sites: np.ndarray
     wheel_radii: np.ndarray
+    wheel_main: np.ndarray      # (n,) int64: 1 for a wheel of role main, else 0
     touch_adr: np.ndarray
     arm_qpos: np.ndarray
     strut_top: np.ndarray

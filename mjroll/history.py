@@ -1,4 +1,4 @@
-"""The history row's one writer: the channels of :data:`mjroll.layout.HISTORY`.
+"""The history row's one writer: the channels of :func:`mjroll.layout.history_layout`.
 
 :func:`record_ground` writes the channels every procedure has (position, speeds, attitude,
 rates, wheels, tyres, struts, tow force), :func:`record_flight` those of a flying aircraft
@@ -26,17 +26,26 @@ from mjroll.forces import (
     OUT_MAIN_VI, OUT_TAIL_POWER,
 )
 from mjroll.frames import euler_angles
-from mjroll.layout import HISTORY
+from mjroll.layout import HISTORY, WHEEL_CHANNELS, history_layout
 from mjroll.types import K_COLLECTIVE, K_LATERAL, K_LONGITUDINAL, K_PEDAL
 from mjroll.gear_kernel import strut_stroke, wheel_height
 
 globals().update(HISTORY.constants())
+# record_ground writes the per-wheel block in this order (mjroll.layout.WHEEL_CHANNELS)
+assert tuple(c[0] for c in WHEEL_CHANNELS) == ("wheel_height", "tire_load", "strut_stroke")
 
-HISTORY_CHANNELS = tuple((f.name, f.meta["column"], f.meta["factor"], f.meta["format"])
-                         for f in HISTORY.fields)
-"""History channels: (SI name, output column, factor that divides the SI value, format).
-Columns carry the unit suffix of the value written (derived from :data:`~mjroll.layout.HISTORY`)."""
-HISTORY_NAMES = HISTORY.names
+
+def history_channels(wheels) -> tuple:
+    """History channels of a vehicle with the wheels named ``wheels``: (SI name, output
+    column, factor that divides the SI value, format). Columns carry the unit suffix of the
+    value written (derived from :func:`mjroll.layout.history_layout`)."""
+    return tuple((f.name, f.meta["column"], f.meta["factor"], f.meta["format"])
+                 for f in history_layout(wheels).fields)
+
+
+def history_names(wheels) -> tuple:
+    """The channel names of the history row of a vehicle with the wheels ``wheels``."""
+    return history_layout(wheels).names
 
 
 @njit
@@ -59,11 +68,12 @@ def record_ground(row, t, qpos, qvel, tow_force, rq, rv, sensordata, site_xpos, 
     row[H_ROLL_RATE] = qvel[rv + 3]
     row[H_PITCH_RATE] = -qvel[rv + 4]
     row[H_YAW_RATE] = -qvel[rv + 5]
-    for k in range(wheel_site.shape[0]):
-        row[H_WHEEL_HEIGHT_LEFT + k] = wheel_height(site_xpos, wheel_site[k], radii[k])
-        row[H_TIRE_LOAD_LEFT + k] = sensordata[touch[k]]
-        row[H_STRUT_STROKE_LEFT + k] = strut_stroke(qpos[arm_qpos[k]], strut_top[k],
-                                                    strut_bottom[k], strut_extended[k])
+    n = wheel_site.shape[0]
+    for k in range(n):   # the per-wheel block (mjroll.layout.WHEEL_CHANNELS, in its order)
+        row[H_WHEELS + k] = wheel_height(site_xpos, wheel_site[k], radii[k])
+        row[H_WHEELS + n + k] = sensordata[touch[k]]
+        row[H_WHEELS + 2 * n + k] = strut_stroke(qpos[arm_qpos[k]], strut_top[k],
+                                                 strut_bottom[k], strut_extended[k])
     row[H_TOW_FORCE] = tow_force
 
 
@@ -101,4 +111,4 @@ def record_row(row, t, qpos, qvel, tow_force, ground, flight):
     record_flight(row, qvel, *flight)
 
 
-__all__ = ["HISTORY_CHANNELS", "HISTORY_NAMES", "record_ground", "record_flight", "record_row"]
+__all__ = ["history_channels", "history_names", "record_ground", "record_flight", "record_row"]

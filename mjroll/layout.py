@@ -17,7 +17,7 @@ same way). Everything else is derived from that declaration:
   (:meth:`Layout.copy`).
 
 Nobody types an index by hand: adding a channel to the history row, say, is one line in
-:data:`HISTORY` (plus the line that computes its value in the writer,
+:data:`HISTORY` or :data:`WHEEL_CHANNELS` (plus the line that computes its value in the writer,
 :func:`mjroll.loop.record_row`).
 
 A field's constant name is the layout's prefix plus the field name in upper case, unless the
@@ -324,7 +324,6 @@ FLIGHT_PARAMS = Layout("flight parameters", (
     "dt",                     # [s]
     ("shaft", 9),             # main body->shaft rows
     ("wind", 3),              # world wind [m/s]
-    ("radii", 3),             # tyre radii [m]
     "inv_weight",             # 1 / weight [1/N]
 ), prefix="FP_", size_const="N_FP")
 
@@ -337,7 +336,7 @@ FLIGHT_STATE = Layout("flight state", (
 ), prefix="FS_", size_const="N_FS")
 
 FLIGHT_INDEX = Layout("flight indices", (
-    ("wheel_site", 3), ("touch", 3), "rq", "rv",
+    "rq", "rv",               # the fuselage free joint's qpos and dof addresses
 ), prefix="FI_", size_const="N_FI", dtype="int64")
 
 # The phase logic (mjroll.phases): the plan, and its state with one event record per event.
@@ -390,8 +389,9 @@ CHECK_STATE = Layout("check state", (
     "v1", "v2", "v3",         # three values for its message
     "over_command_time",      # time the command exceeded the available torque [s]
     "max_offset",             # largest centreline offset [m]
-    ("landing_peak", 3),      # peak tyre loads of a rejected takeoff's landing impact [N]
 ), prefix="CS_", size_const="N_CS")
+"""The takeoff's check state; the peak tyre loads of a rejected takeoff's landing impact (one
+per wheel) are the run state's ``landing_peak`` (:class:`mjroll.loop.RunState`)."""
 
 # The gear kernel (mjroll.gear_kernel): per-strut parameter rows, MuJoCo address rows, geometry
 # rows (strut top relative to the arm hinge, strut bottom in the arm frame, arm hinge in the
@@ -402,6 +402,7 @@ STRUT_PARAMS = Layout("strut parameters", (
 ), prefix="_SP_", size_const="_SP_SIZE")
 GEAR_INDEX = Layout("gear index rows", (
     "arm_qpos", "arm_dof", "arm_jnt", "arm_body", "wheel_dof", "touch", "wheel_site",
+    "brake",                  # the wheel's slot in brake_command, -1 if it has no brake
 ), prefix="_IX_", size_const="_IX_SIZE", dtype="int64")
 GEAR_GEOMETRY = Layout("gear geometry rows", ("top", "bottom", "pivot", "arm_com", "wheel"),
                        prefix="_GE_", size_const="_GE_SIZE")
@@ -421,8 +422,6 @@ TRIM_RESIDUAL = Layout("trim residual", (
 ), prefix="R_", size_const="N_R")
 
 # ---------------------------------------------------------------------- the history row
-WHEELS = ("left", "right", "tail")
-"""Wheel names, in the order of every per-wheel array."""
 
 
 def _ch(name, column, factor, fmt, unit):
@@ -443,12 +442,6 @@ HISTORY = Layout("history row", (
     _ch("roll_rate", "roll_rate_deg_s", units.DEG, "{:.4f}", "rad/s"),
     _ch("pitch_rate", "pitch_rate_deg_s", units.DEG, "{:.4f}", "rad/s"),
     _ch("yaw_rate", "yaw_rate_deg_s", units.DEG, "{:.4f}", "rad/s"),
-    *(_ch(f"wheel_height_{w}", f"wheel_height_{w}_ft", units.FT, "{:.4f}", "m")
-      for w in WHEELS),
-    *(_ch(f"tire_load_{w}", f"tire_load_{w}_lbf", units.LBF, "{:.2f}", "N")
-      for w in WHEELS),
-    *(_ch(f"strut_stroke_{w}", f"strut_stroke_{w}_in", units.IN, "{:.4f}", "m")
-      for w in WHEELS),
     _ch("tow_force", "tow_force_lbf", units.LBF, "{:.2f}", "N"),
     # flight channels (NaN when the rotors are not modelled: parked, tow); the first of them
     # is H_FLIGHT (mjroll.loop.record_flight writes from there on)
@@ -468,17 +461,60 @@ HISTORY = Layout("history row", (
     _ch("flapping_a1", "flapping_a1_deg", units.DEG, "{:.4f}", "rad"),
     _ch("flapping_b1", "flapping_b1_deg", units.DEG, "{:.4f}", "rad"),
     _ch("rotor_speed", "rotor_speed_pct", 0.01, "{:.3f}", "1"),
-), prefix="H_", size_const="N_HISTORY")
-"""The history row: one channel per field (SI), with its output column (unit suffix), the
-factor that divides the SI value for that column, its format, and its SI unit (``unit``:
-``"1"`` for a fraction, e.g. torque and rotor speed as fractions of 100 %)."""
+), prefix="H_", size_const="H_WHEELS")
+"""The history row's channels every vehicle has: one channel per field (SI), with its output
+column (unit suffix), the factor that divides the SI value for that column, its format, and
+its SI unit (``unit``: ``"1"`` for a fraction, e.g. torque and rotor speed as fractions of
+100 %). The row continues with :data:`WHEEL_CHANNELS` for each wheel, from ``H_WHEELS`` on
+(:func:`history_layout`)."""
+
+WHEEL_CHANNELS = (
+    ("wheel_height", "ft", units.FT, "{:.4f}", "m"),
+    ("tire_load", "lbf", units.LBF, "{:.2f}", "N"),
+    ("strut_stroke", "in", units.IN, "{:.4f}", "m"),
+)
+"""The per-wheel channels of the history row: (name, column unit suffix, factor, format, SI
+unit). The row holds each one for every wheel of the vehicle, quantity by quantity
+(``wheel_height_<w>`` for all wheels, then ``tire_load_<w>``, then ``strut_stroke_<w>``): the
+channel ``q`` of wheel ``k`` of ``n`` is at ``H_WHEELS + q n + k``."""
 
 H_FLIGHT = HISTORY.offset("tas")
 """First flight channel of the history row."""
+H_WHEELS = HISTORY.size
+"""First per-wheel channel of the history row (:data:`WHEEL_CHANNELS`)."""
+
+_HISTORY_LAYOUTS: dict = {}
+
+
+def history_layout(wheels) -> Layout:
+    """The whole history row of a vehicle with the wheels named ``wheels`` (in their order):
+    :data:`HISTORY`'s channels, then :data:`WHEEL_CHANNELS` per wheel. Its size is the row
+    width (``H_WHEELS + len(WHEEL_CHANNELS) * len(wheels)``)."""
+    key = tuple(wheels)
+    out = _HISTORY_LAYOUTS.get(key)
+    if out is None:
+        per_wheel = [_ch(f"{name}_{w}", f"{name}_{w}_{suffix}", factor, fmt, unit)
+                     for name, suffix, factor, fmt, unit in WHEEL_CHANNELS for w in key]
+        out = _HISTORY_LAYOUTS[key] = Layout(f"history row ({', '.join(key)})",
+                                             HISTORY.fields + tuple(per_wheel), prefix="H_")
+    return out
+
+
+def history_wheels(names) -> tuple:
+    """The wheel names of a history (its channel names, or ``<channel>_<unit>`` columns), in
+    their order: those of the ``wheel_height_<w>`` channels."""
+    head, suffix = f"{WHEEL_CHANNELS[0][0]}_", f"_{WHEEL_CHANNELS[0][1]}"
+    out = []
+    for name in names:
+        if name.startswith(head):
+            w = name[len(head):]
+            out.append(w[:-len(suffix)] if w.endswith(suffix) else w)
+    return tuple(out)
 
 __all__ = ["Field", "Layout", "OBSERVATION", "COMMAND", "CONTROLS", "FORCE_STATE",
            "FORCE_CONTROLS", "FORCE_GEOMETRY", "TAIL_FIN", "FORCE_OUT", "ENGINE_PARAMS",
            "ENGINE_STATE", "FLIGHT_PARAMS", "FLIGHT_STATE", "FLIGHT_INDEX", "PLAN",
            "EVENT_RECORD", "EVENT_NAMES", "PHASE_STATE", "LOOP_INTS", "LOOP_FLOATS",
            "CHECK_LIMITS", "CHECK_STATE", "STRUT_PARAMS", "GEAR_INDEX", "GEAR_GEOMETRY",
-           "GEAR_PARAMS", "TRIM_UNKNOWNS", "TRIM_RESIDUAL", "WHEELS", "HISTORY", "H_FLIGHT"]
+           "GEAR_PARAMS", "TRIM_UNKNOWNS", "TRIM_RESIDUAL", "HISTORY", "H_FLIGHT",
+           "H_WHEELS", "WHEEL_CHANNELS", "history_layout", "history_wheels"]

@@ -191,13 +191,14 @@ class RunState(NamedTuple):
     cs: object              # CHECK_STATE
     gp: object              # the compiled pilot's parameters (zeros(1): a Python pilot)
     gs: object              # its state
-    hist: object            # (rows, N_HISTORY) history buffer
+    hist: object            # (rows, row width) history buffer (mjroll.layout.history_layout)
     hist_phase: object      # (rows,) phase codes
     hist_qpos: object       # (rows, nq) MuJoCo qpos
     crash: object           # geom ids of the airframe's crash capsules
     crash_size: object      # their geom_size rows
     sensordata: object      # MuJoCo's sensordata (the touch sensors' tyre loads)
     touch_adr: object       # sensordata addresses of the touch sensors
+    landing_peak: object    # (n,) peak tyre loads of a rejected takeoff's landing impact [N]
     # carried in the argument packs above, named here for the snapshots
     fs: object              # mjroll.layout.FLIGHT_STATE
     es: object              # mjroll.layout.ENGINE_STATE
@@ -215,7 +216,8 @@ class RunState(NamedTuple):
 
 CARRIED = ("ps", "cmd", "obs", "ctl", "fs", "es", "fm_state", "fm_controls", "fm_scratch",
            "fm_out", "brake_command", "brake_deflection", "peak_tire_loads",
-           "peak_strut_strokes", "force_body", "moment_body", "cs", "li", "lf", "gs")
+           "peak_strut_strokes", "force_body", "moment_body", "cs", "landing_peak", "li", "lf",
+           "gs")
 """The fields of a :class:`RunState` that a step carries to the next (with MuJoCo's
 ``mjData``): what :meth:`mjroll.sim.Simulation.snapshot` copies and ``restore`` writes back."""
 
@@ -230,7 +232,8 @@ def _abort(cs, code, t, v1, v2, v3):
 
 
 @njit
-def checks(ck, cs, plan, ps, obs, cmd, t, lifted_before, failed_now, sensordata, touch):
+def checks(ck, cs, plan, ps, obs, cmd, t, lifted_before, failed_now, sensordata, touch,
+           landing_peak):
     """The takeoff's own outcomes after a step (as ``Takeoff`` had them): a later check on the
     same step replaces an earlier one."""
     lifted = has_event(ps, E_LIFTOFF)
@@ -265,8 +268,8 @@ def checks(ck, cs, plan, ps, obs, cmd, t, lifted_before, failed_now, sensordata,
     if has_event(ps, E_TOUCHDOWN) and t <= event_value(ps, E_TOUCHDOWN, EVF_TIME) + LANDING_WINDOW:
         for k in range(touch.shape[0]):
             load = sensordata[touch[k]]
-            if load > cs[CS_LANDING_PEAK + k]:
-                cs[CS_LANDING_PEAK + k] = load
+            if load > landing_peak[k]:
+                landing_peak[k] = load
     ended = has_event(ps, E_END)
     if offset > ck[CK_HALF_WIDTH] and not ended:
         _abort(cs, A_LEFT_RUNWAY, t, obs[O_X], offset, 0.0)
@@ -326,7 +329,8 @@ def fly(n_max, rs):
         failed_now = phases_update(plan, ps, obs, cmd)
         if failed_now:
             engine_fail(es, 0)
-        checks(ck, cs, plan, ps, obs, cmd, t, lifted, failed_now, sensordata, touch)
+        checks(ck, cs, plan, ps, obs, cmd, t, lifted, failed_now, sensordata, touch,
+               rs.landing_peak)
         if li[LI_STEP] % every == 0:
             n = li[LI_REC_N]
             if n < hist.shape[0]:

@@ -19,8 +19,9 @@ climb; the lowest point may be set by the tail wheel, Fig. 5g).
 
 Definitions
 -----------
-``h_min(t) = min(wheel_height_left, wheel_height_right, wheel_height_tail)``: the lowest tyre
-above the runway [m]. Times are elapsed from ``time[0]`` [s]; distances are along the runway
+``h_min(t) = min over the wheels w of wheel_height_<w>``: the lowest tyre above the runway
+[m] (the wheels are the vehicle's: ``wheel_roles`` of :func:`takeoff_metrics`, the history's
+``wheel_height_<w>`` channels for :func:`rejected_takeoff_metrics`). Times are elapsed from ``time[0]`` [s]; distances are along the runway
 from ``x[0]`` [m].
 
 - **liftoff**: the first instant with ``h_min >= liftoff_height`` (1 ft), i.e. all wheels up;
@@ -31,8 +32,9 @@ from ``x[0]`` [m].
   the event of crossing the decision point on the climb (the same event when the engine fails
   at the CDP).
 - **lowest point after the failure**: the minimum of ``h_min`` over the samples from the
-  failure on (the minimum of a piecewise-linear signal lies on a sample); ``"tail"`` if the
-  tail wheel is strictly the lowest there, else ``"main"``.
+  failure on (the minimum of a piecewise-linear signal lies on a sample); the role of the
+  lowest other wheel (``"tail"`` or ``"nose"``) if a wheel that is not ``main`` is strictly the
+  lowest there, else ``"main"``.
 - **continued-takeoff (CTO) end point**: after the lowest point, the first instant with
   ``h_min >= end_height`` (35 ft by default), ``tas >= toss`` and ``climb_rate > 0``. If the
   path after the failure never goes below ``end_height``, it is instead the first instant from
@@ -90,12 +92,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mjroll.layout import history_wheels
 from mjroll.units import FT, KT
 
-REQUIRED_KEYS = (
-    "time", "x", "y", "tas", "climb_rate",
-    "wheel_height_left", "wheel_height_right", "wheel_height_tail", "phase",
-)
+REQUIRED_KEYS = ("time", "x", "y", "tas", "climb_rate", "phase")
+"""The history keys every reduction needs, beside ``wheel_height_<w>`` of each wheel."""
 KINDS = ("continued_takeoff", "all_engines_takeoff")
 OUTCOME_HINTS = (
     "ground_contact_after_liftoff",
@@ -113,7 +114,11 @@ airspeed-system error FAR 29.1323 allows (3 % or 5 kt). mjroll's choice, stated 
 HOLD_TIME = 10.0
 """[s] default length of the hold after the end point (mjroll choice; FAR 29.61 gives none)."""
 
-_WHEELS = ("wheel_height_left", "wheel_height_right", "wheel_height_tail")
+
+
+def required_keys(wheels) -> tuple:
+    """The history keys a reduction needs for the wheels named ``wheels``."""
+    return REQUIRED_KEYS[:-1] + tuple(f"wheel_height_{w}" for w in wheels) + REQUIRED_KEYS[-1:]
 
 
 @dataclass(frozen=True)
@@ -169,13 +174,16 @@ def _first_crossing(time, x, conditions, start):
     return _Crossing(float(t), float(d), i)
 
 
-def _validated_arrays(history):
+def _validated_arrays(history, wheels):
     """Check keys, shapes and lengths; return (numeric arrays dict, phase array of str)."""
-    for key in REQUIRED_KEYS:
+    if not wheels:
+        raise ValueError("takeoff_metrics: no wheels (history channels wheel_height_<w>)")
+    keys = required_keys(wheels)
+    for key in keys:
         if key not in history:
             raise ValueError(f"takeoff_metrics: history is missing the required key {key!r}")
     arrays = {}
-    for key in REQUIRED_KEYS:
+    for key in keys:
         if key == "phase":
             continue
         a = np.asarray(history[key], dtype=float)
@@ -187,7 +195,7 @@ def _validated_arrays(history):
         raise ValueError(f"takeoff_metrics: history['phase'] must be 1-D, got shape {phase.shape}")
     phase = phase.astype(str)
     n = len(arrays["time"])
-    for key in REQUIRED_KEYS:
+    for key in keys:
         length = len(phase) if key == "phase" else len(arrays[key])
         if length != n:
             raise ValueError(
@@ -222,6 +230,7 @@ def takeoff_metrics(
     history,
     *,
     toss,
+    wheel_roles,
     kind="continued_takeoff",
     failure=None,
     cdp=None,
@@ -242,10 +251,13 @@ def takeoff_metrics(
     history : mapping of str -> 1-D array
         Equal-length arrays, SI: ``time`` [s], ``x`` (along the runway) [m], ``y`` (lateral
         offset from the centreline) [m], ``tas`` [m/s], ``climb_rate`` [m/s],
-        ``wheel_height_left``, ``wheel_height_right``, ``wheel_height_tail`` (lowest point of
-        each tyre above the runway) [m], and ``phase`` (str). May be empty or truncated.
+        ``wheel_height_<w>`` of each wheel (lowest point of each tyre above the runway) [m],
+        and ``phase`` (str). May be empty or truncated.
     toss : float
         Takeoff safety speed, true airspeed [m/s] (61 kt = 31.4 m/s in the paper).
+    wheel_roles : mapping of str -> str
+        The vehicle's wheels, name -> role (``main``, ``tail`` or ``nose``), in their order
+        (:attr:`mjroll.vehicles.VehicleSpec.wheels`).
     kind : {"continued_takeoff", "all_engines_takeoff"}
         Procedure flown.
     failure : Event or mapping, optional
@@ -300,7 +312,9 @@ def takeoff_metrics(
     """
     if kind not in KINDS:
         raise ValueError(f"takeoff_metrics: kind must be one of {KINDS}, got {kind!r}")
-    arrays, _phase = _validated_arrays(history)
+    wheels = tuple(wheel_roles)
+    arrays, _phase = _validated_arrays(history, wheels)
+    heights = [arrays[f"wheel_height_{w}"] for w in wheels]
     n = len(arrays["time"])
     continued = kind == "continued_takeoff"
     if end_height is None:
@@ -330,11 +344,12 @@ def takeoff_metrics(
         x = arrays["x"]
     tas = arrays["tas"]
     climb = arrays["climb_rate"]
-    left, right, tail = (arrays[w] for w in _WHEELS)
-    h_min = np.minimum(np.minimum(left, right), tail)
+    main = [h for h, w in zip(heights, wheels) if wheel_roles[w] == "main"]
+    others = [(h, wheel_roles[w]) for h, w in zip(heights, wheels) if wheel_roles[w] != "main"]
+    h_min = np.minimum.reduce(heights)
 
     def all_wheels_at_least(height):
-        return [(arrays[w], height, False) for w in _WHEELS]
+        return [(h, height, False) for h in heights]
 
     # Liftoff.
     liftoff = _first_crossing(time, x, all_wheels_at_least(liftoff_height), 0 if n else None)
@@ -364,7 +379,10 @@ def takeoff_metrics(
     if fail_index is not None:
         low = fail_index + int(np.argmin(h_min[fail_index:]))
         out["min_wheel_height"] = float(h_min[low])
-        out["min_wheel_height_wheel"] = "tail" if tail[low] < min(left[low], right[low]) else "main"
+        lowest_main = min(h[low] for h in main)
+        lowest_other = min(others, key=lambda o: o[0][low]) if others else None
+        out["min_wheel_height_wheel"] = (lowest_other[1] if lowest_other is not None
+                                         and lowest_other[0][low] < lowest_main else "main")
         out["min_wheel_height_distance"] = float(x[low])
         out["min_wheel_height_time"] = float(time[low])
         out["min_climb_rate"] = float(np.min(climb[fail_index:]))
@@ -499,7 +517,8 @@ def rejected_takeoff_metrics(history, *, stop=None, touchdown=None, recognition=
         ground speed per second after the recognition, from the 50-Hz record averaged over
         0.2 s); ``max_height_after_recognition`` [m].
     """
-    arrays, _ = _validated_arrays(history)
+    wheels = history_wheels(history)
+    arrays, _ = _validated_arrays(history, wheels)
     time = arrays["time"] - arrays["time"][0] if len(arrays["time"]) else arrays["time"]
     out = {"rto_distance": None, "stop_time": None, "touchdown_distance": None,
            "touchdown_sink_rate": None, "recognition_to_stop_time": None,
@@ -523,7 +542,7 @@ def rejected_takeoff_metrics(history, *, stop=None, touchdown=None, recognition=
             lag = 10  # samples: 0.2 s at 50 Hz
             decel = -(v_a[lag:] - v_a[:-lag]) / (t_a[lag:] - t_a[:-lag])
             out["peak_deceleration"] = float(np.max(decel))
-        h_min = np.minimum.reduce([arrays[w] for w in _WHEELS])
+        h_min = np.minimum.reduce([arrays[f"wheel_height_{w}"] for w in wheels])
         if np.any(after):
             out["max_height_after_recognition"] = float(np.max(h_min[after]))
     for key, value in out.items():

@@ -1,9 +1,12 @@
 """The vehicle contract with its MJCF: every MuJoCo name the code looks up, in one place.
 
-:data:`REQUIRED_NAMES` lists, per MuJoCo element kind, the names :mod:`mjroll.vehicle`
-resolves when it builds a vehicle (the fuselage body and its free joint, the force sites, the
-gear's joints, sites, tendons, sensors and tyre geoms, the crash geoms, the runway, the tyre
-constants as ``<numeric>`` and the ``parked`` keyframe). :func:`check_mjcf_names` checks a
+:func:`required_names` lists, per MuJoCo element kind, the names :mod:`mjroll.vehicle`
+resolves when it builds a vehicle: the fixed ones (:data:`FIXED_NAMES`: the fuselage body and
+its free joint, the force sites, the crash geoms, the runway, the unsprung mass and the
+``parked`` keyframe), and for each wheel of the vehicle's ``wheels`` list the names derived
+from the wheel's name by one rule (:data:`WHEEL_NAMES`: arm and wheel bodies and joints,
+sites, tyre geom, strut tendon, touch sensor) and for each tyre type its ``<numeric>``
+constants (:data:`TIRE_NAMES`). :func:`check_mjcf_names` checks a
 vehicle's scene (with the MJCF it includes) against it by reading the XML with
 :mod:`xml.etree.ElementTree`, without MuJoCo, so ``mjroll validate`` and the vehicle loader
 refuse a renamed or missing element with one line naming the file, the kind and the name
@@ -21,26 +24,57 @@ from pathlib import Path
 
 from mjroll.errors import InputDataError
 
-__all__ = ["MjcfNameError", "REQUIRED_NAMES", "check_mjcf_names", "mjcf_names"]
+__all__ = ["FIXED_NAMES", "MjcfNameError", "TIRE_NAMES", "WHEEL_NAMES", "check_mjcf_names",
+           "mjcf_names", "required_names"]
 
-_WHEELS = ("left", "right", "tail")
-
-REQUIRED_NAMES: dict[str, tuple[str, ...]] = {
-    "body": ("fuselage", "main_wheel_left", "main_wheel_right", "tail_wheel"),
-    "joint": ("root", "main_wheel_left", "main_wheel_right", "tail_wheel", "main_arm_left",
-              "main_arm_right", "tail_arm"),
+FIXED_NAMES: dict[str, tuple[str, ...]] = {
+    "body": ("fuselage",),
+    "joint": ("root",),
     "site": ("cg", "main_rotor_hub", "tail_rotor_hub", "wing_ac", "stabilator_ac", "fin_ac",
-             "fuselage_ref") + tuple(f"wheel_{w}" for w in _WHEELS)
-            + tuple(f"strut_top_{w}" for w in _WHEELS)
-            + tuple(f"strut_bottom_{w}" for w in _WHEELS),
-    "geom": tuple(f"tire_{w}" for w in _WHEELS) + ("belly", "boom", "runway"),
-    "tendon": tuple(f"strut_{w}" for w in _WHEELS),
-    "sensor": tuple(f"tire_load_{w}" for w in _WHEELS),
-    "numeric": ("tire_stiffness_main", "tire_stiffness_tail", "tire_damping_main",
-                "tire_damping_tail", "unsprung_mass"),
+             "fuselage_ref"),
+    "geom": ("belly", "boom", "runway"),
+    "tendon": (),
+    "sensor": (),
+    "numeric": ("unsprung_mass",),
     "key": ("parked",),
 }
-"""MuJoCo names a vehicle's scene must define, per element kind (``model.site(name)`` ...)."""
+"""MuJoCo names every vehicle's scene defines, whatever its wheels, per element kind."""
+
+WHEEL_NAMES: dict[str, tuple[str, ...]] = {
+    "body": ("arm_{w}", "wheel_{w}"),
+    "joint": ("arm_{w}", "wheel_{w}"),
+    "site": ("wheel_{w}", "strut_top_{w}", "strut_bottom_{w}"),
+    "geom": ("tire_{w}",),
+    "tendon": ("strut_{w}",),
+    "sensor": ("tire_load_{w}",),
+}
+"""The MJCF names of one wheel ``w`` (its ``name`` in the manifest's ``wheels`` list), by one
+rule: the trailing arm (body and hinge joint ``arm_<w>``), the wheel (body and spin joint
+``wheel_<w>``), the wheel-centre and strut end sites, the tyre geom, the strut
+tendon and the tyre-load touch sensor. One rule rather than a name table per wheel: a new
+wheel is its name in the list plus MJCF elements named by the rule, nothing to keep in step."""
+
+TIRE_NAMES: dict[str, tuple[str, ...]] = {
+    "numeric": ("tire_stiffness_{t}", "tire_damping_{t}"),
+}
+"""The MJCF ``<numeric>`` constants of one tyre type ``t`` (a wheel's ``tire`` in the
+manifest): vertical stiffness [N/m] and damping [N s/m] (tools/tire_solref.py turns them into
+the tyre geoms' solref)."""
+
+
+def required_names(wheels) -> dict[str, tuple[str, ...]]:
+    """MuJoCo names a vehicle's scene must define, per element kind (``model.site(name)``
+    ...): :data:`FIXED_NAMES`, then :data:`WHEEL_NAMES` for each wheel and
+    :data:`TIRE_NAMES` for each tyre type. ``wheels``: the manifest's wheels (objects with
+    ``name`` and ``tire``, :class:`mjroll.vehicles.WheelSpec`), in order."""
+    out = {kind: list(names) for kind, names in FIXED_NAMES.items()}
+    for kind, patterns in WHEEL_NAMES.items():
+        out[kind] += [p.format(w=wheel.name) for wheel in wheels for p in patterns]
+    tires = list(dict.fromkeys(wheel.tire for wheel in wheels))
+    for kind, patterns in TIRE_NAMES.items():
+        out[kind] += [p.format(t=tire) for tire in tires for p in patterns]
+    return {kind: tuple(names) for kind, names in out.items()}
+
 
 # MJCF tags of each kind; tendons and sensors are any child of <tendon> / <sensor>
 _TAGS = {"body": {"body"}, "joint": {"joint", "freejoint"}, "site": {"site"},
@@ -77,7 +111,7 @@ def mjcf_names(scene, files=None) -> dict[str, set[str]]:
     """Every named element of a scene (and the files it includes), per kind; the files read
     are appended to ``files`` when it is a list."""
     scene = Path(scene).resolve()
-    names: dict[str, set[str]] = {kind: set() for kind in REQUIRED_NAMES}
+    names: dict[str, set[str]] = {kind: set() for kind in FIXED_NAMES}
     seen: set = set()
     trees = _parse(scene, seen, scene)
     if files is not None:
@@ -92,10 +126,11 @@ def mjcf_names(scene, files=None) -> dict[str, set[str]]:
     return names
 
 
-def check_mjcf_names(scene, source=None, required=None) -> None:
-    """Refuse a scene that lacks a required name: :class:`MjcfNameError` naming the file, the
-    element kind and the name, with the nearest name the file does define."""
-    required = REQUIRED_NAMES if required is None else required
+def check_mjcf_names(scene, wheels, source=None) -> None:
+    """Refuse a scene that lacks a name :func:`required_names` asks of it for ``wheels``:
+    :class:`MjcfNameError` naming the file, the element kind and the name, with the nearest
+    name the file does define."""
+    required = required_names(wheels)
     read: list = []
     names = mjcf_names(scene, read)
     where = source if source is not None else scene
@@ -109,4 +144,4 @@ def check_mjcf_names(scene, source=None, required=None) -> None:
                     file=where, key=f"<{kind} name='{name}'>",
                     allowed=f"missing from the MJCF ({read_text}): the vehicle code looks up "
                             f"this {kind} by name{hint} (required names: "
-                            "mjroll.mjcf_contract.REQUIRED_NAMES)")
+                            "mjroll.mjcf_contract.required_names)")

@@ -39,7 +39,7 @@ from mjroll.pilots import PilotError, resolve_pilot
 from mjroll.runnable import NotAvailableError, pilot_gains_file
 from mjroll.speeds import derived_speeds, takeoff_speeds
 from mjroll.types import Command, Observation
-from mjroll.vehicle import WHEELS, SimulationError, Vehicle
+from mjroll.vehicle import SimulationError, Vehicle
 
 
 # --------------------------------------------------------------------------- registry
@@ -162,7 +162,7 @@ class Tow(Procedure):
             return out
         # Steady part: the last 40 % of the run (the tow vehicle has reached its speed).
         steady = t >= t[0] + 0.6 * (t[-1] - t[0])
-        loads = sum(history[f"tire_load_{w}"][steady] for w in WHEELS)
+        loads = sum(history[f"tire_load_{w}"][steady] for w in self.vehicle.wheel_names)
         mu = self.vehicle.gear.rolling_friction
         out["mean_tow_force"] = float(np.mean(history["tow_force"][steady]))
         out["rolling_drag_predicted"] = float(mu * np.mean(loads))
@@ -305,8 +305,7 @@ class Takeoff(Procedure):
         self.kernel = kernel() if callable(kernel) else None
         lim = vehicle.gear_data.limits  # what the gear takes in a landing (hard_landing)
         self.gear_limits = {"sink_rate": lim.touchdown_sink_rate,
-                            "tire_load": (lim.tire_load_main, lim.tire_load_main,
-                                          lim.tire_load_tail)}
+                            "tire_load": tuple(lim.tire_load[w.tire] for w in vehicle.wheels)}
         self.half_width = 0.5 * env.runway_width
         self.runway_length = env.runway_length
         from mjroll import loop
@@ -324,6 +323,7 @@ class Takeoff(Procedure):
                                          else self.runway_length)
         self.ck[loop.CK_FLOOR] = 15.0 * units.FT   # FAR 29.59 (mjroll.metrics' floor_height)
         self.cs = np.zeros(loop.N_CS)
+        self.landing_peak = np.zeros(len(vehicle.wheels))   # per wheel [N] (RunState)
 
     # ------------------------------------------------------------ what differs by kind
     def cdp_warnings(self, proc) -> list[str]:
@@ -363,6 +363,7 @@ class Takeoff(Procedure):
         if self.needs_toss and not math.isfinite(p.toss):
             return {"checks": {}, "outcome_hint": None}
         return takeoff_metrics(history, toss=p.toss, kind=self.metrics_kind,
+                               wheel_roles={w.name: w.role for w in self.vehicle.wheels},
                                failure=ev.get("engine_failure"), cdp=ev.get("cdp"),
                                end_height=p.end_height, hold_time=p.hold_after_end,
                                contingency_limit=self.flight.data.engine.oei_contingency_duration)
@@ -446,7 +447,7 @@ class Takeoff(Procedure):
             ps=self.phases.state, cmd=self.phases.cmd, obs=fl.obs, ctl=fl.ctl, ck=self.ck,
             cs=self.cs, gp=gp, gs=gs, hist=recorder.buffer, hist_phase=recorder.phase_code,
             hist_qpos=recorder.qpos, crash=crash, crash_size=m.geom_size[crash].copy(),
-            sensordata=d.sensordata, touch_adr=vk.touch_adr,
+            sensordata=d.sensordata, touch_adr=vk.touch_adr, landing_peak=self.landing_peak,
             fs=fl.fs, es=fl.engine.s, fm_state=fm.state, fm_controls=fm.controls,
             fm_scratch=fm.scratch, fm_out=fm.out, brake_command=vk.brake_command,
             brake_deflection=vk.brake_deflection, peak_tire_loads=vk.peak_tire_loads,
@@ -673,10 +674,8 @@ class CategoryATakeoff(Takeoff):
         if "liftoff" in ev:
             m["liftoff_distance"] = ev["liftoff"].distance
         if "touchdown" in ev:
-            from mjroll.loop import CS_LANDING_PEAK
-
-            for k, w in enumerate(WHEELS):
-                m[f"landing_peak_tire_load_{w}"] = float(self.cs[CS_LANDING_PEAK + k])
+            for k, w in enumerate(self.vehicle.wheel_names):
+                m[f"landing_peak_tire_load_{w}"] = float(self.landing_peak[k])
         return m
 
     def end_time(self, m):
@@ -700,10 +699,8 @@ class CategoryATakeoff(Takeoff):
         if sink is not None and sink > limits["sink_rate"]:
             return (f"touchdown at {sink / units.FT:.1f} ft/s sink rate, above the gear's "
                     f"{limits['sink_rate'] / units.FT:.1f} ft/s")
-        from mjroll.loop import CS_LANDING_PEAK
-
-        peak = self.cs[CS_LANDING_PEAK:CS_LANDING_PEAK + 3]   # the touchdown's, not the braking's
-        for k, name in enumerate(("left", "right", "tail")):
+        peak = self.landing_peak   # the touchdown's, not the braking's
+        for k, name in enumerate(self.vehicle.wheel_names):
             if peak[k] > limits["tire_load"][k]:
                 return (f"peak {name} tyre load {peak[k] / units.LBF:.0f} lbf, above the gear's "
                         f"{limits['tire_load'][k] / units.LBF:.0f} lbf")

@@ -85,7 +85,6 @@ PANEL_FRACTION = 0.3
 
 _FT = 0.3048
 _KT = 1852.0 / 3600.0
-_WHEELS = ("left", "right", "tail")
 
 
 def frame_times(time, fps: float = 30.0, speedup: float = 1.0, t_start=None, t_end=None) -> np.ndarray:

@@ -19,7 +19,7 @@ from mjroll.render_camera import (
     STACKED_DISTANCE_SCALE, SUN_DISTANCE, TAIL_ROTOR_REV_PER_FRAME,
 )
 from mjroll.render_overlay import (
-    _event_colour, _FT, _KT, _label_colour, _PanelStrip, _simplify, _WHEELS, _WHITE, Event,
+    _event_colour, _FT, _KT, _label_colour, _PanelStrip, _simplify, _WHITE, Event,
     EVENT_BALL_RADIUS, HEIGHT_MARK_COLOURS, HEIGHT_MARK_HALF_LENGTH, HEIGHT_MARK_OFFSET,
     HEIGHT_MARK_WIDTH, HEIGHT_MARKS_FT, PANEL_FRACTION, PHASE_NAMES, run_events, TRAIL_COLOURS,
     TRAIL_LIFT, TRAIL_TOLERANCE, TRAIL_WIDTH,
@@ -97,13 +97,16 @@ class HistoryRenderer:
         self.rotor_spin = rotor_spin
         self._channels = {}
 
-        if scene is None:
-            if vehicle is not None:
-                scene = vehicle.spec.scene
-            else:
-                from mjroll.vehicles import DEFAULT_VEHICLE, vehicle_spec
+        if vehicle is not None:
+            spec = vehicle.spec
+        else:
+            from mjroll.vehicles import DEFAULT_VEHICLE, vehicle_spec
 
-                scene = vehicle_spec(DEFAULT_VEHICLE).scene
+            spec = vehicle_spec(DEFAULT_VEHICLE)
+        self._wheels = spec.wheel_names     # the drawn wheels, the vehicle's list order
+        self._main = np.array([w.is_main for w in spec.wheels])
+        if scene is None:
+            scene = spec.scene
         self.model = mujoco.MjModel.from_xml_path(os.fspath(scene))
         m = self.model
         if self.qpos.shape[1] != m.nq:
@@ -212,17 +215,17 @@ class HistoryRenderer:
     def _precompute_paths(self) -> None:
         mujoco = self._mj
         m, d = self.model, self.data
-        sites = [m.site(f"wheel_{w}").id for w in _WHEELS]
-        radius = np.array([m.geom_size[m.geom(f"tire_{w}").id][0] for w in _WHEELS])
+        sites = [m.site(f"wheel_{w}").id for w in self._wheels]
+        radius = np.array([m.geom_size[m.geom(f"tire_{w}").id][0] for w in self._wheels])
         n = len(self.time)
-        bottoms = np.empty((n, 3, 3))
+        bottoms = np.empty((n, len(sites), 3))
         for k in range(n):
             d.qpos[:] = self.qpos[k]
             mujoco.mj_kinematics(m, d)
             bottoms[k] = d.site_xpos[sites]
         bottoms[:, :, 2] -= radius
         self._bottoms = bottoms  # (n, wheel, xyz) [m]: lowest point of each undeformed tyre
-        self._gear = 0.5 * (bottoms[:, 0] + bottoms[:, 1])  # main-gear point
+        self._gear = bottoms[:, self._main].mean(axis=1)  # main-gear point (their mean)
 
     def _interp(self, values: np.ndarray, t: float) -> np.ndarray:
         i, w = self._index(t)
@@ -234,7 +237,7 @@ class HistoryRenderer:
         """World point [m] of the event's marker (the lowest tyre's bottom), the lowest wheel
         height [m] and the distance from the start [m] at the event."""
         bottoms = self._interp(self._bottoms, event.time)
-        heights = [self.channel_at(f"wheel_height_{w}", event.time) for w in _WHEELS]
+        heights = [self.channel_at(f"wheel_height_{w}", event.time) for w in self._wheels]
         if all(math.isfinite(h) for h in heights):
             lowest = int(np.argmin(heights))
             h_min = float(heights[lowest])
@@ -500,7 +503,7 @@ class HistoryRenderer:
                 return format(value, spec)
             return "--".rjust(int(spec.split(".")[0]))
 
-        heights = [self.channel_at(f"wheel_height_{w}", t) for w in _WHEELS]
+        heights = [self.channel_at(f"wheel_height_{w}", t) for w in self._wheels]
         finite = [h for h in heights if math.isfinite(h)]
         lowest = min(finite) / _FT if finite else float("nan")
         x = self.channel_at("x", t)

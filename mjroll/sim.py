@@ -40,13 +40,14 @@ from mjroll.procedures import (  # noqa: F401
     AllEnginesTakeoff, CategoryATakeoff, ContinuedTakeoff, FixedControls,
     Parked, Procedure, Takeoff, Tow, available_procedures, procedure_class,
 )
-from mjroll.vehicle import WHEELS, SimulationError, Vehicle
+from mjroll.vehicle import SimulationError, Vehicle
 
 # --------------------------------------------------------------------------- channels
 # History channels (SI name, output column, factor that divides the SI value, format): the
-# fields of the declared history row (mjroll.layout.HISTORY), written by mjroll.history.
-from mjroll.history import HISTORY_CHANNELS, HISTORY_NAMES  # noqa: E402
-from mjroll.layout import HISTORY  # noqa: E402
+# fields of the declared history row of the vehicle's wheels (mjroll.layout.history_layout),
+# written by mjroll.history.
+from mjroll.history import history_channels  # noqa: E402
+from mjroll.layout import HISTORY, WHEEL_CHANNELS, history_layout, history_wheels  # noqa: E402
 
 # Summary fields: (SI name, output key, factor dividing the SI value). Fields absent from a
 # run's summary are omitted; string/bool fields are written as they are.
@@ -63,13 +64,7 @@ SUMMARY_FIELDS = (
     ("load_sum_error", "load_sum_error_pct", 0.01),
     ("tail_load_fraction", "tail_load_fraction_pct", 0.01),
     ("tail_load_fraction_lever", "tail_load_fraction_lever_arm_pct", 0.01),
-    *((f"tire_load_{w}", f"tire_load_{w}_lbf", units.LBF) for w in WHEELS),
-    *((f"tire_deflection_{w}", f"tire_deflection_{w}_in", units.IN) for w in WHEELS),
-    *((f"strut_stroke_{w}", f"strut_stroke_{w}_in", units.IN) for w in WHEELS),
-    *((f"strut_stroke_fraction_{w}", f"strut_stroke_fraction_{w}_pct", 0.01) for w in WHEELS),
-    *((f"peak_tire_load_{w}", f"peak_tire_load_{w}_lbf", units.LBF) for w in WHEELS),
-    *((f"landing_peak_tire_load_{w}", f"landing_peak_tire_load_{w}_lbf", units.LBF)
-      for w in WHEELS),
+    ("<per wheel>", None, None),   # here: WHEEL_SUMMARY_FIELDS for each wheel
     ("settle_time", "settle_time_s", 1.0),
     ("residual_speed", "residual_speed_ft_s", units.FT),
     ("mean_tow_force", "mean_tow_force_lbf", units.LBF),
@@ -160,14 +155,49 @@ SUMMARY_FIELDS = (
     ("real_time_factor", "real_time_factor", None),
 )
 
+WHEEL_SUMMARY_FIELDS = (
+    ("tire_load", "lbf", units.LBF),
+    ("tire_deflection", "in", units.IN),
+    ("strut_stroke", "in", units.IN),
+    ("strut_stroke_fraction", "pct", 0.01),
+    ("peak_tire_load", "lbf", units.LBF),
+    ("landing_peak_tire_load", "lbf", units.LBF),
+)
+"""Per-wheel summary fields: (SI name, unit suffix, factor); the summary holds
+``<name>_<wheel>`` for the vehicle's wheels, written as ``<name>_<wheel>_<suffix>``."""
+
+
+def _wheel_summary_fields(summary: dict) -> list:
+    """The (SI name, output key, factor) of the per-wheel fields in ``summary``, quantity by
+    quantity, wheels in the summary's order."""
+    fixed = {f[0] for f in SUMMARY_FIELDS}
+    longest_first = sorted(WHEEL_SUMMARY_FIELDS, key=lambda f: -len(f[0]))
+    out = []
+    for name, suffix, factor in WHEEL_SUMMARY_FIELDS:
+        for key in summary:
+            if key in fixed:
+                continue
+            match = next((f[0] for f in longest_first if key.startswith(f[0] + "_")), None)
+            if match == name:
+                out.append((key, f"{key}_{suffix}", factor))
+    return out
+
+
 SETTLED_SPEED = 1e-3
 """[m/s] largest velocity of any degree of freedom for the aircraft to count as settled."""
 
 
 TRAJECTORY_UNITS = {**{f.name: f.meta["unit"] for f in HISTORY.fields},
                     "phase": None, "qpos": "MuJoCo qpos (m, unit quaternion, rad)"}
-"""The SI unit of each column of :attr:`RunResult.trajectory` (from the declared history row,
-:data:`mjroll.layout.HISTORY`; ``"1"`` a fraction, None a label)."""
+"""The SI unit of each column of :attr:`RunResult.trajectory` every vehicle has (from the
+declared history row, :data:`mjroll.layout.HISTORY`; ``"1"`` a fraction, None a label);
+:func:`trajectory_units` adds the per-wheel ones."""
+
+
+def trajectory_units(wheels) -> dict:
+    """:data:`TRAJECTORY_UNITS` with the per-wheel channels of the wheels named ``wheels``."""
+    return {**TRAJECTORY_UNITS, **{f"{name}_{w}": unit for name, _, _, _, unit in WHEEL_CHANNELS
+                                   for w in wheels}}
 
 
 @dataclass(frozen=True)
@@ -185,11 +215,11 @@ class RunResult:
     summary : dict
         SI scalars, with the strings ``outcome`` and ``reason`` too.
     trajectory : dict of str -> ndarray
-        Equal-length arrays, one per entry of :data:`HISTORY_NAMES` (NaN where a channel
-        does not apply), plus ``phase`` (array of str) and ``qpos`` ((n, nq) MuJoCo positions).
+        Equal-length arrays, one per channel of the vehicle's history row
+        (:func:`mjroll.layout.history_layout`; NaN where a channel does not apply), plus ``phase`` (array of str) and ``qpos`` ((n, nq) MuJoCo positions).
         Also reached as ``history``.
     units : dict of str -> str
-        The SI unit of each trajectory column (:data:`TRAJECTORY_UNITS`).
+        The SI unit of each trajectory column (:func:`trajectory_units`).
     """
 
     scenario: object
@@ -212,10 +242,11 @@ class Recorder:
     Its rows are written by the one writer of the history row (:mod:`mjroll.history`): the
     compiled loop calls it inside; :meth:`record` calls the same functions' Python bodies."""
 
-    def __init__(self, capacity: int, nq: int = 0):
+    def __init__(self, capacity: int, nq: int, wheels):
         from mjroll.types import PHASE_CODES
 
-        self.buffer = HISTORY.full(np.nan, capacity)
+        self.layout = history_layout(wheels)   # the row of these wheels
+        self.buffer = self.layout.full(np.nan, capacity)
         # phases by code (the compiled loop writes the takeoff phases' codes, PHASE_CODES)
         self.phase_code = np.zeros(capacity)
         self.phase_names = list(PHASE_CODES)
@@ -261,7 +292,7 @@ class Recorder:
         self.n += 1
 
     def arrays(self) -> dict:
-        out = {name: self.buffer[: self.n, i].copy() for i, name in enumerate(HISTORY_NAMES)}
+        out = {name: self.buffer[: self.n, i].copy() for i, name in enumerate(self.layout.names)}
         names = np.array(self.phase_names, dtype=str)
         out["phase"] = names[self.phase_code[: self.n].astype(np.int64)]
         out["qpos"] = self.qpos[: self.n].copy()  # (n, nq): MuJoCo qpos, for rendering
@@ -395,7 +426,8 @@ class Simulation:
         self.max_distance = scenario.stop.max_distance
         self.every = max(1, int(round(1.0 / (scenario.outputs.history_rate * dt))))
         self.n_steps = int(math.ceil(self.t_max / dt - 1e-9))
-        self.recorder = Recorder(self.n_steps // self.every + 2, vehicle.model.nq)
+        self.recorder = Recorder(self.n_steps // self.every + 2, vehicle.model.nq,
+                                 vehicle.wheel_names)
         self.t0 = vehicle.time
         self.x0 = float(vehicle.data.qpos[0])
         self.recorder.record(vehicle, 0.0, procedure.phase, 0.0, flight)
@@ -526,7 +558,8 @@ class Simulation:
         if self.forked_at is not None:
             summary["forked_at"] = self.forked_at
         return RunResult(scenario=self.scenario, outcome=outcome, reason=reason,
-                         summary=summary, trajectory=history)
+                         summary=summary, trajectory=history,
+                         units=trajectory_units(self.vehicle.wheel_names))
 
     # ------------------------------------------------------------------ forks
     def snapshot(self) -> Snapshot:
@@ -643,15 +676,17 @@ def _ground_summary(vehicle: Vehicle, history: dict, peak: np.ndarray) -> dict:
     out["final_ground_speed"] = float(math.hypot(d.qvel[0], d.qvel[1]))
     out["tire_load_sum"] = float(loads.sum())
     out["load_sum_error"] = float(loads.sum() / weight - 1.0)
-    if loads.sum() > 0:
-        out["tail_load_fraction"] = float(loads[2] / loads.sum())
-    # Lever-arm split from the whole-aircraft CG and the wheel contact points (x only).
+    main = vehicle.main_wheels
+    if loads.sum() > 0:   # the share of the wheels that are not main (tail or nose)
+        out["tail_load_fraction"] = float(loads[~main].sum() / loads.sum())
+    # Lever-arm split from the whole-aircraft CG and the wheel contact points (x only; the
+    # mean x of the main wheels and of the others).
     cg = vehicle.system_cg_world()
     wheels = vehicle.wheel_centres_world()
-    x_main = 0.5 * (wheels[0, 0] + wheels[1, 0])
-    x_tail = wheels[2, 0]
+    x_main = np.mean(wheels[main, 0])
+    x_tail = np.mean(wheels[~main, 0])
     out["tail_load_fraction_lever"] = float((x_main - cg[0]) / (x_main - x_tail))
-    for k, w in enumerate(WHEELS):
+    for k, w in enumerate(vehicle.wheel_names):
         out[f"tire_load_{w}"] = float(loads[k])
         out[f"tire_deflection_{w}"] = float(max(0.0, -heights[k]))
         out[f"strut_stroke_{w}"] = float(strokes[k])
@@ -682,7 +717,10 @@ def _ground_summary(vehicle: Vehicle, history: dict, peak: np.ndarray) -> dict:
 def summary_for_output(summary: dict) -> dict:
     """Convert an SI summary to the suffixed, JSON-ready dict written by the CLI."""
     out = {}
-    for si_name, key, factor in SUMMARY_FIELDS:
+    fields = []
+    for f in SUMMARY_FIELDS:
+        fields += _wheel_summary_fields(summary) if f[0] == "<per wheel>" else [f]
+    for si_name, key, factor in fields:
         if si_name not in summary:
             continue
         value = summary[si_name]
@@ -743,11 +781,12 @@ def write_outputs(result: RunResult, out_dir, *,
     n = len(h["time"])
     with outputs.atomic_open(history_path, "w", newline="") as fh:
         writer = csv.writer(fh)
-        writer.writerow([c[1] for c in HISTORY_CHANNELS] + ["phase"])
+        channels = history_channels(history_wheels(h))
+        writer.writerow([c[1] for c in channels] + ["phase"])
         # column by column on Python floats (indexing numpy arrays element by element cost
         # ~0.3 s for a 4000-row history)
         cols = []
-        for name, _, factor, fmt in HISTORY_CHANNELS:
+        for name, _, factor, fmt in channels:
             f = fmt.format
             cols.append(["" if not math.isfinite(v) else f(v)
                          for v in (np.asarray(h[name][:n]) / factor).tolist()])

@@ -41,11 +41,8 @@ from mjroll.frames import euler_from_quat, quat_to_matrix
 from mjroll.gear_kernel import (GearGeometry, VehicleKernels, _gear_update, post_step,
                                 pre_step, strut_kinematics, strut_stroke, wheel_height)
 from mjroll.layout import GEAR_GEOMETRY, GEAR_INDEX, GEAR_PARAMS, STRUT_PARAMS
-from mjroll.layout import WHEELS as LAYOUT_WHEELS
 from mjroll.physics_model import model_key, physics_model
 
-WHEELS = LAYOUT_WHEELS
-"""Wheel names, in the order of every per-wheel array returned by :class:`Vehicle`."""
 
 FUSELAGE_SITES = (
     "cg",
@@ -104,7 +101,8 @@ globals().update(GEAR_PARAMS.constants())
 
 
 class Vehicle:
-    """AH-64A on the runway: MuJoCo model and data with named access.
+    """A vehicle on the runway (the AH-64A by default): MuJoCo model and data with named
+    access, the gear over the N wheels of the vehicle's ``wheels`` list.
 
     Parameters
     ----------
@@ -135,9 +133,12 @@ class Vehicle:
     Attributes
     ----------
     brake_command : numpy.ndarray
-        (2,) brake commands of the left and right main wheels [-], 0 (off) to 1 (full
-        torque); the caller writes it, every step reads it (values outside [0, 1] are
-        clipped).
+        Brake commands of the braked wheels (those the ``wheels`` list marks ``braked``, in
+        list order; the AH-64A's two main wheels) [-], 0 (off) to 1 (full torque); the
+        caller writes it, every step reads it (values outside [0, 1] are clipped).
+    wheels : tuple of mjroll.vehicles.WheelSpec
+        The vehicle's wheels (its manifest's list): every per-wheel array is in this order
+        (:attr:`wheel_names`).
     gear_data : mjroll.gear.GearData
         The gear parameters in use, with their provenance.
     spec : mjroll.vehicles.VehicleSpec
@@ -178,17 +179,21 @@ class Vehicle:
         self.site_pos_body = {name: m.site_pos[i].copy() for name, i in self.site_id.items()}
         self.site_quat_body = {name: m.site_quat[i].copy() for name, i in self.site_id.items()}
 
-        self._wheel_site = np.array([m.site(f"wheel_{w}").id for w in WHEELS])
-        self._tire_geom = np.array([m.geom(f"tire_{w}").id for w in WHEELS])
-        wheel_joints = ("main_wheel_left", "main_wheel_right", "tail_wheel")
-        arm_joints = ("main_arm_left", "main_arm_right", "tail_arm")
-        self._wheel_dof = np.array([m.jnt_dofadr[m.joint(j).id] for j in wheel_joints])
-        self._arm_jnt = np.array([m.joint(j).id for j in arm_joints])
+        # The wheels of the vehicle's list, each one's MuJoCo names from its name by the rule
+        # of mjroll.mjcf_contract.WHEEL_NAMES; every per-wheel array is in this order.
+        self.wheels = self.spec.wheels
+        gear_laws.check_wheels(self.gear_data, self.spec)
+        names = self.wheel_names
+        n = len(names)
+        self._wheel_site = np.array([m.site(f"wheel_{w}").id for w in names])
+        self._tire_geom = np.array([m.geom(f"tire_{w}").id for w in names])
+        self._wheel_dof = np.array([m.jnt_dofadr[m.joint(f"wheel_{w}").id] for w in names])
+        self._arm_jnt = np.array([m.joint(f"arm_{w}").id for w in names])
         self._arm_qpos = np.array([m.jnt_qposadr[j] for j in self._arm_jnt])
         self._arm_dof = np.array([m.jnt_dofadr[j] for j in self._arm_jnt])
-        self._strut = np.array([m.tendon(f"strut_{w}").id for w in WHEELS])
+        self._strut = np.array([m.tendon(f"strut_{w}").id for w in names])
         self._touch_adr = np.array(
-            [m.sensor_adr[m.sensor(f"tire_load_{w}").id] for w in WHEELS]
+            [m.sensor_adr[m.sensor(f"tire_load_{w}").id] for w in names]
         )
         self._crash_geoms = frozenset(m.geom(g).id for g in ("belly", "boom"))
         self._boom_geom = m.geom("boom").id
@@ -200,12 +205,8 @@ class Vehicle:
         strut_range = np.array([m.tendon_range[t] for t in self._strut])
         self.gear = GearGeometry(
             tire_radius=np.array([m.geom_size[g][0] for g in self._tire_geom]),
-            tire_stiffness=np.array(
-                [numeric("tire_stiffness_main")] * 2 + [numeric("tire_stiffness_tail")]
-            ),
-            tire_damping=np.array(
-                [numeric("tire_damping_main")] * 2 + [numeric("tire_damping_tail")]
-            ),
+            tire_stiffness=np.array([numeric(f"tire_stiffness_{t}") for t in self._tire_types]),
+            tire_damping=np.array([numeric(f"tire_damping_{t}") for t in self._tire_types]),
             strut_extended_length=strut_range[:, 1].copy(),
             strut_full_stroke=strut_range[:, 1] - strut_range[:, 0],
             rolling_friction=self.gear_data.runway.rolling_friction,
@@ -213,9 +214,8 @@ class Vehicle:
         )
         self._wheel_radius = self.gear.tire_radius.copy()
         arm_body = np.array([m.jnt_bodyid[j] for j in self._arm_jnt])
-        wheel_body = np.array([m.body(f"main_wheel_{w}").id for w in ("left", "right")]
-                              + [m.body("tail_wheel").id])
-        self._index = np.zeros((_IX_SIZE, 3), dtype=np.int64)
+        wheel_body = np.array([m.body(f"wheel_{w}").id for w in names])
+        self._index = np.zeros((_IX_SIZE, n), dtype=np.int64)
         self._index[_IX_ARM_QPOS] = self._arm_qpos
         self._index[_IX_ARM_DOF] = self._arm_dof
         self._index[_IX_ARM_JNT] = self._arm_jnt
@@ -223,15 +223,18 @@ class Vehicle:
         self._index[_IX_WHEEL_DOF] = self._wheel_dof
         self._index[_IX_TOUCH] = self._touch_adr
         self._index[_IX_WHEEL_SITE] = self._wheel_site
-        self._geometry = np.zeros((_GE_SIZE, 3, 3))
-        self._geometry[_GE_TOP], self._geometry[_GE_BOTTOM] = self._strut_geometry(arm_joints)
+        braked = [k for k, w in enumerate(self.wheels) if w.braked]
+        self._index[_IX_BRAKE] = -1
+        self._index[_IX_BRAKE, braked] = np.arange(len(braked))
+        self._geometry = np.zeros((_GE_SIZE, n, 3))
+        self._geometry[_GE_TOP], self._geometry[_GE_BOTTOM] = self._strut_geometry()
         self._geometry[_GE_PIVOT] = m.body_pos[arm_body]
         self._geometry[_GE_ARM_COM] = m.body_ipos[arm_body]
         self._geometry[_GE_WHEEL] = m.body_pos[wheel_body]
-        struts = (self.gear_data.strut_main,) * 2 + (self.gear_data.strut_tail,)
+        struts = [self.gear_data.struts[w.strut] for w in self.wheels]
         # The hinge's own damping (bearing) from the MJCF; the kernel adds the strut to it.
         bearing = m.dof_damping[self._arm_dof].copy()
-        self._strut_params = np.zeros((3, _SP_SIZE))
+        self._strut_params = np.zeros((n, _SP_SIZE))
         for k, s in enumerate(struts):
             row = self._strut_params[k]
             row[_SP_AREA], row[_SP_VOLUME], row[_SP_PRELOAD] = s.piston_area, s.gas_volume, s.preload_pressure
@@ -242,7 +245,7 @@ class Vehicle:
             row[_SP_EXTENDED] = self.gear.strut_extended_length[k]
         for k, s in enumerate(struts):
             if not s.max_stroke > 1.05 * self.gear.strut_full_stroke[k]:
-                section = "strut_main" if k < 2 else "strut_tail"
+                section = f"{gear_laws.STRUT_PREFIX}{self.wheels[k].strut}"
                 raise gear_laws.GearDataError(
                     f"{self.gear_data.source}: {section}.gas_volume_extended_m3 = "
                     f"{s.gas_volume:g}: allowed above 1.05 x piston area x full stroke "
@@ -265,8 +268,8 @@ class Vehicle:
         self._params[_PA_ANTISKID] = brakes.antiskid_efficiency
         self._params[_PA_FORE_AFT_K] = brakes.tire_fore_aft_stiffness
         self._params[_PA_FORE_AFT_C] = brakes.tire_fore_aft_damping
-        self.brake_command = np.zeros(2)
-        self._brake_deflection = np.zeros(2)
+        self.brake_command = np.zeros(len(braked))
+        self._brake_deflection = np.zeros(len(braked))
         self.set_runway_friction(self.gear_data.runway.friction_dry if runway_friction is None
                                  else runway_friction)
 
@@ -290,8 +293,8 @@ class Vehicle:
         self._pre_args = (d.qpos, self._root_qpos, self._force_body, self._moment_body,
                           d.xfrc_applied[self.fuselage_id], d.qvel, self._root_dof,
                           d.sensordata, d.site_xpos) + self._gear_args[6:]
-        self.peak_tire_loads = np.zeros(3)
-        self.peak_strut_strokes = np.zeros(3)
+        self.peak_tire_loads = np.zeros(n)
+        self.peak_strut_strokes = np.zeros(n)
         self._post_args = (d.qpos, self._root_qpos, d.qvel, self._root_dof, d.sensordata,
                            self._index, self._geometry, self._strut_params,
                            self.peak_tire_loads, self.peak_strut_strokes)
@@ -309,7 +312,8 @@ class Vehicle:
             pre_args=self._pre_args, post_args=self._post_args,
             warning_view=self._warning_view, root_qpos=self._root_qpos,
             root_dof=self._root_dof, wheel_sites=self._wheel_site,
-            wheel_radii=self._wheel_radius, touch_adr=self._touch_adr, arm_qpos=self._arm_qpos,
+            wheel_radii=self._wheel_radius,
+            wheel_main=self.main_wheels.astype(np.int64), touch_adr=self._touch_adr, arm_qpos=self._arm_qpos,
             strut_top=self._geometry[_GE_TOP], strut_bottom=self._geometry[_GE_BOTTOM],
             strut_extended=self.gear.strut_extended_length,
             crash_geoms=np.array(sorted(self._crash_geoms), dtype=np.int64),
@@ -329,7 +333,7 @@ class Vehicle:
 
     @property
     def wheel_dofs(self) -> np.ndarray:
-        """MuJoCo dof addresses of the wheel spin joints, :data:`WHEELS` order."""
+        """MuJoCo dof addresses of the wheel spin joints, :attr:`wheel_names` order."""
         return self._wheel_dof.copy()
 
     @staticmethod
@@ -337,16 +341,32 @@ class Vehicle:
         """The text of MuJoCo's last warning ("" before any)."""
         return _LAST_WARNING[0]
 
-    def _strut_geometry(self, arm_joints):
+    @property
+    def wheel_names(self) -> tuple:
+        """The wheels' names (the vehicle's ``wheels`` list), in the order of every per-wheel
+        array a :class:`Vehicle` returns."""
+        return tuple(w.name for w in self.wheels)
+
+    @property
+    def main_wheels(self) -> np.ndarray:
+        """(n,) True for the wheels of role ``main`` (:attr:`wheel_names` order)."""
+        return np.array([w.is_main for w in self.wheels])
+
+    @property
+    def _tire_types(self) -> list:
+        return [w.tire for w in self.wheels]
+
+    def _strut_geometry(self):
         """Per strut: the top site relative to the arm hinge (hinge parent frame) and the
         bottom site in the arm frame, for :func:`strut_kinematics`; checks that the MJCF
         matches the kernel's assumptions (hinge about y at the arm body origin, arm body not
         rotated, top site on the parent, bottom site on the arm)."""
         m = self.model
-        top = np.zeros((3, 3))
-        bottom = np.zeros((3, 3))
-        for k, w in enumerate(WHEELS):
-            jnt = m.joint(arm_joints[k]).id
+        n = len(self.wheels)
+        top = np.zeros((n, 3))
+        bottom = np.zeros((n, 3))
+        for k, w in enumerate(self.wheel_names):
+            jnt = self._arm_jnt[k]
             arm = int(m.jnt_bodyid[jnt])
             top_site = m.site(f"strut_top_{w}").id
             bottom_site = m.site(f"strut_bottom_{w}").id
@@ -502,7 +522,7 @@ class Vehicle:
         return self.site_velocity_world(f"{rotor}_rotor_hub")
 
     def wheel_centres_world(self) -> np.ndarray:
-        """(3, 3) world positions of the wheel centres [m], rows in :data:`WHEELS` order."""
+        """(n, 3) world positions of the wheel centres [m], rows in :attr:`wheel_names` order."""
         return self.data.site_xpos[self._wheel_site].copy()
 
     def wheel_heights(self) -> np.ndarray:
@@ -511,7 +531,7 @@ class Vehicle:
         f = py_func(wheel_height)
         sx = self.data.site_xpos
         return np.array([f(sx, self._wheel_site[k], self._wheel_radius[k])
-                         for k in range(len(WHEELS))])
+                         for k in range(len(self.wheels))])
 
     def tire_loads(self) -> np.ndarray:
         """Tyre normal loads [N], from the touch sensors."""
@@ -523,8 +543,8 @@ class Vehicle:
 
     def strut_strokes(self) -> np.ndarray:
         """Strut compression from full extension [m] (0 = topped out), from qpos."""
-        out = np.zeros(3)
-        for k in range(3):
+        out = np.zeros(len(self.wheels))
+        for k in range(len(self.wheels)):
             out[k] = strut_stroke(self.data.qpos[self._arm_qpos[k]], self._geometry[_GE_TOP, k],
                                   self._geometry[_GE_BOTTOM, k],
                                   self.gear.strut_extended_length[k])
@@ -532,8 +552,8 @@ class Vehicle:
 
     def strut_rates(self) -> np.ndarray:
         """Strut compression rates [m/s] (> 0 compressing), from qpos and qvel."""
-        out = np.zeros(3)
-        for k in range(3):
+        out = np.zeros(len(self.wheels))
+        for k in range(len(self.wheels)):
             d1 = strut_kinematics(self.data.qpos[self._arm_qpos[k]],
                                   self._geometry[_GE_TOP, k], self._geometry[_GE_BOTTOM, k])[1]
             out[k] = -d1 * self.data.qvel[self._arm_dof[k]]
@@ -543,8 +563,8 @@ class Vehicle:
         """Gas-spring plus orifice force along each strut [N] (> 0 pushing it longer), at the
         current state; the seal friction (a constraint force) is not included."""
         strokes, rates = self.strut_strokes(), self.strut_rates()
-        out = np.zeros(3)
-        for k in range(3):
+        out = np.zeros(len(self.wheels))
+        for k in range(len(self.wheels)):
             p = self._strut_params[k]
             out[k] = (strut_gas_force(min(strokes[k], p[_SP_STROKE]), p[_SP_AREA], p[_SP_VOLUME], p[_SP_PRELOAD],
                                       p[_SP_EXPONENT], self.gear_data.ambient_pressure)
@@ -591,7 +611,7 @@ class Vehicle:
 
         Found once by bisection on each trailing-arm angle until the strut tendon reaches its
         full-extension length (its upper range limit), on a scratch copy of the data. Returns
-        ``wheels`` (3, 3) wheel-centre positions [m], ``arm_angles`` (3,) [rad] and
+        ``wheels`` (n, 3) wheel-centre positions [m], ``arm_angles`` (n,) [rad] and
         ``cg_offset`` (3,) [m], the whole-aircraft centre of mass (gear included) relative to
         the fuselage origin.
         """
@@ -602,8 +622,8 @@ class Vehicle:
         mujoco.mj_resetDataKeyframe(m, d, self._key_parked)
         q = self._root_qpos
         d.qpos[q:q + 7] = (0.0, 0.0, 10.0, 1.0, 0.0, 0.0, 0.0)
-        angles = np.zeros(3)
-        for k in range(3):
+        angles = np.zeros(len(self.wheels))
+        for k in range(len(self.wheels)):
             adr = int(self._arm_qpos[k])
             target = float(self.gear.strut_extended_length[k])
 
@@ -643,7 +663,7 @@ class Vehicle:
         heading /= np.linalg.norm(heading)
         v = self._root_dof
         self.data.qvel[v:v + 3] = speed * heading
-        for k in range(3):
+        for k in range(len(self.wheels)):
             self.data.qvel[self._wheel_dof[k]] = -speed / self.gear.tire_radius[k]
         self.refresh()
 
@@ -660,7 +680,7 @@ class Vehicle:
         self.data.qfrc_applied[:] = 0.0
 
     def set_drop(self, sink_rate: float, clearance: float = 0.001, lift: float = 0.0) -> None:
-        """Start a drop test: gear fully extended, level in the attitude in which all three
+        """Start a drop test: gear fully extended, level in the attitude in which all the
         tyres touch at once (14 CFR 29.479(a)(1)), the lowest tyre ``clearance`` [m] above the
         runway, falling so that the tyres meet the runway at ``sink_rate`` [m/s] under
         gravity less a constant ``lift`` [N] (the caller applies that lift each step, e.g.
@@ -672,14 +692,17 @@ class Vehicle:
         self.set_arm_angles(gear["arm_angles"])
         wheels = gear["wheels"]
         # Pitch (nose up > 0) that puts the main and tail tyre bottoms level.
-        x_main = 0.5 * (wheels[0, 0] + wheels[1, 0])
-        z_main = 0.5 * (wheels[0, 2] + wheels[1, 2]) - self._wheel_radius[0]
-        x_tail, z_tail = wheels[2, 0], wheels[2, 2] - self._wheel_radius[2]
+        # (the mean of the main wheels' and of the others')
+        bottoms = wheels[:, 2] - self._wheel_radius
+        main = self.main_wheels
+        x_main, z_main = np.mean(wheels[main, 0]), np.mean(bottoms[main])
+        x_tail, z_tail = np.mean(wheels[~main, 0]), np.mean(bottoms[~main])
         pitch = math.atan2(z_tail - z_main, x_main - x_tail)
         q = self._root_qpos
         d.qpos[q + 3:q + 7] = (math.cos(pitch / 2), 0.0, -math.sin(pitch / 2), 0.0)
         rot = self.rotation()
-        lowest = min(float(rot[2] @ wheels[k]) - self._wheel_radius[k] for k in range(3))
+        lowest = min(float(rot[2] @ wheels[k]) - self._wheel_radius[k]
+                     for k in range(len(self.wheels)))
         d.qpos[q + 2] = clearance - lowest
         g = -float(m.opt.gravity[2])
         accel = g - lift / self.gross_mass
@@ -689,13 +712,13 @@ class Vehicle:
         self._warning_total = int(self._warning_view.sum())
 
     def set_arm_angles(self, angles) -> None:
-        """Set the three trailing-arm angles [rad] (e.g. :meth:`extended_gear` for a flight start)."""
-        for k in range(3):
+        """Set the trailing-arm angles [rad], :attr:`wheel_names` order (e.g. :meth:`extended_gear` for a flight start)."""
+        for k in range(len(self.wheels)):
             self.data.qpos[self._arm_qpos[k]] = angles[k]
 
     @property
     def tire_radii(self) -> np.ndarray:
-        """Undeformed tyre radii [m], :data:`WHEELS` order."""
+        """Undeformed tyre radii [m], :attr:`wheel_names` order."""
         return self._wheel_radius.copy()
 
     # ------------------------------------------------------------------ forces

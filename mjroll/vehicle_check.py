@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from mjroll.controllers.gains import load_gains
 from mjroll.forces import load_aircraft_data
-from mjroll.gear import load_gear_data
+from mjroll.gear import check_wheels, load_gear_data
 from mjroll.vehicles import VehicleSpec, vehicle_spec
 
 __all__ = ["check_scenario", "check_vehicle"]
@@ -30,7 +30,7 @@ def check_vehicle(name: str) -> VehicleSpec:
     not imported."""
     spec = vehicle_spec(name)
     load_aircraft_data(spec.force_data)
-    load_gear_data(spec.gear_data)
+    check_wheels(load_gear_data(spec.gear_data), spec)
     for pilot, path in spec.pilot_gains.items():
         if pilot == "paper":
             load_gains(path)

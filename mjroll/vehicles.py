@@ -11,6 +11,9 @@ wheel) with a manifest ``vehicle.yaml``::
     gear_data: gear.yaml             # struts, brakes, runway friction (mjroll.gear)
     pilot_gains:                     # gains of each registered pilot for this vehicle
       paper: paper_pilot.yaml
+    wheels:                          # the gear, in the order of every per-wheel array
+      - {name: left, role: main, strut: main, tire: main, braked: true}
+      - ...
     limits:
       gross_weight_lb: {min: ..., max: ..., source: ...}
       pitch_deg: {max: ..., source: ...}   # |pitch| beyond which a run ends attitude_limit
@@ -19,10 +22,21 @@ wheel) with a manifest ``vehicle.yaml``::
       collective_deg: {value: ..., source: ...}
       pedal_deg: {value: ..., source: ...}
 
+The ``wheels`` list is the landing gear (JSBSim's ``<contact>`` list): each wheel's ``name``
+(its MJCF elements are named from it by one rule, :data:`mjroll.mjcf_contract.WHEEL_NAMES`:
+``arm_<name>``, ``wheel_<name>``, ``tire_<name>``, ``strut_<name>`` ...), its ``role``
+(``main``, ``tail`` or ``nose``: the pilot's ``wheel_height_main`` is the lowest ``main``
+wheel, ``wheel_height_tail`` the lowest of the others), its ``strut`` type (the gear data's
+section ``strut_<type>``), its ``tire`` type (the MJCF's ``tire_stiffness_<type>`` and
+``tire_damping_<type>``, the gear data's ``limits.tire_load_<type>_lbf``) and whether it is
+``braked`` (the brake command acts on the braked wheels, in list order). At least one wheel
+is ``main`` and one is not; names are unique. A vehicle with another number of wheels is a
+longer list and its MJCF, no code edit.
+
 Nothing about an aircraft lives in code: a second helicopter is a new folder (and tests). An
 unknown ``vehicle.model`` is an error that lists the ones available; a manifest that lacks a
 key, has an unknown one, names a file that does not exist or a scene without the MJCF names
-the code needs (:data:`mjroll.mjcf_contract.REQUIRED_NAMES`) is an error naming the
+the code needs (:func:`mjroll.mjcf_contract.required_names`) is an error naming the
 manifest, the key, the value and what is allowed (:class:`VehicleError`, an
 :class:`mjroll.errors.InputDataError`). The manifest is read with the strict reader
 (:mod:`mjroll.yamlio`).
@@ -63,6 +77,27 @@ class VehicleError(InputDataError):
     """A vehicle that cannot be used; the message is one line (file, key, value, allowed)."""
 
 
+WHEEL_ROLES = ("main", "tail", "nose")
+"""A wheel's ``role``: what the pilot's wheel-height channels and the summaries group by."""
+WHEEL_KEYS = ("name", "role", "strut", "tire", "braked")
+_WHEEL_NAME_RE = re.compile(r"^[a-z][a-z0-9_]*$")
+
+
+@dataclass(frozen=True)
+class WheelSpec:
+    """One wheel of the manifest's ``wheels`` list (see the module docstring)."""
+
+    name: str        # MJCF names derive from it (mjroll.mjcf_contract.WHEEL_NAMES)
+    role: str        # one of WHEEL_ROLES
+    strut: str       # strut type: the gear data's section strut_<strut>
+    tire: str        # tyre type: MJCF tire_stiffness_<tire>, tire_damping_<tire>
+    braked: bool     # the brake command acts on it
+
+    @property
+    def is_main(self) -> bool:
+        return self.role == "main"
+
+
 @dataclass(frozen=True)
 class VehicleSpec:
     """One bundled vehicle (SI; paths absolute)."""
@@ -82,7 +117,13 @@ class VehicleSpec:
     max_roll: float           # [rad]
     initial_collective: float  # [rad]
     initial_pedal: float      # [rad]
+    wheels: tuple = ()        # WheelSpec, in the order of every per-wheel array
     sources: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def wheel_names(self) -> tuple:
+        """The wheels' names, in list order."""
+        return tuple(w.name for w in self.wheels)
 
     def gains_file(self, pilot: str) -> Path | None:
         """This vehicle's gains file for the registered pilot ``pilot`` (None if it has none)."""
@@ -144,7 +185,41 @@ def _known(where, prefix, mapping, allowed):
 
 
 _TOP_KEYS = ("name", "description", "mjcf", "scene", "force_data", "gear_data", "pilot_gains",
-             "limits", "initial_controls")
+             "wheels", "limits", "initial_controls")
+
+
+def _wheels(where, raw) -> tuple:
+    """The manifest's ``wheels`` list, checked (module docstring)."""
+    value = raw.get("wheels")
+    if not isinstance(value, list) or not value:
+        _fail(where, "wheels", "allowed: a list of wheels, each a mapping with the keys "
+              + ", ".join(WHEEL_KEYS), value)
+    out = []
+    for i, entry in enumerate(value):
+        key = f"wheels[{i}]"
+        if not isinstance(entry, dict):
+            _fail(where, key, "allowed: a mapping with the keys " + ", ".join(WHEEL_KEYS), entry)
+        _known(where, f"{key}.", entry, WHEEL_KEYS)
+        for k in WHEEL_KEYS:
+            if k not in entry:
+                _fail(where, f"{key}.{k}", "required key missing")
+        for k in ("name", "strut", "tire"):
+            if not isinstance(entry[k], str) or not _WHEEL_NAME_RE.match(entry[k]):
+                _fail(where, f"{key}.{k}", "allowed: a lower-case name of letters, digits "
+                      "and '_' (it names MJCF elements)", entry[k])
+        if entry["role"] not in WHEEL_ROLES:
+            _fail(where, f"{key}.role", "allowed: " + ", ".join(WHEEL_ROLES), entry["role"])
+        if not isinstance(entry["braked"], bool):
+            _fail(where, f"{key}.braked", "allowed: true or false", entry["braked"])
+        if entry["name"] in [w.name for w in out]:
+            _fail(where, f"{key}.name", "duplicate wheel name; allowed: a name not used by "
+                  "another wheel", entry["name"])
+        out.append(WheelSpec(entry["name"], entry["role"], entry["strut"], entry["tire"],
+                             entry["braked"]))
+    if not any(w.is_main for w in out) or all(w.is_main for w in out):
+        _fail(where, "wheels", "allowed: at least one wheel of role main and one of another "
+              "role (tail or nose)", [f"{w.name}: {w.role}" for w in out])
+    return tuple(out)
 _ENTRIES = {"limits": {"gross_weight_lb": ("min", "max"), "pitch_deg": ("max",),
                        "roll_deg": ("max",)},
             "initial_controls": {"collective_deg": ("value",), "pedal_deg": ("value",)}}
@@ -186,9 +261,10 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
     (roll,) = entry("limits", "roll_deg", ("max",))
     (coll,) = entry("initial_controls", "collective_deg", ("value",))
     (pedal,) = entry("initial_controls", "pedal_deg", ("value",))
+    wheels = _wheels(where, raw)
     scene = _file(where, folder, "scene", raw["scene"])
     try:
-        check_mjcf_names(scene, source=f"{where}: scene {scene.name}")
+        check_mjcf_names(scene, wheels, source=f"{where}: scene {scene.name}")
     except MjcfNameError as exc:
         raise VehicleError(str(exc)) from None
     return VehicleSpec(
@@ -205,7 +281,7 @@ def _load(manifest: Path, mtime: float) -> VehicleSpec:
         initial_collective=_number(where, "initial_controls.collective_deg.value", coll, -20, 30)
         * units.DEG,
         initial_pedal=_number(where, "initial_controls.pedal_deg.value", pedal, -40, 40) * units.DEG,
-        sources=sources,
+        wheels=wheels, sources=sources,
     )
 
 

@@ -33,8 +33,8 @@ def settle() -> np.ndarray:
     qpos = d.qpos.copy()
     qpos[0] = 0.0
     qpos[1] = 0.0
-    for name in ("main_wheel_left", "main_wheel_right", "tail_wheel"):
-        qpos[m.jnt_qposadr[m.joint(name).id]] = 0.0
+    for name in v.wheel_names:   # the wheels' spin joints (mjroll.mjcf_contract.WHEEL_NAMES)
+        qpos[m.jnt_qposadr[m.joint(f"wheel_{name}").id]] = 0.0
     qpos[3:7] /= np.linalg.norm(qpos[3:7])
     print("static strut strokes / full stroke:", np.round(v.strut_strokes() / v.gear.strut_full_stroke, 4),
           "tyre loads [N]:", np.round(v.tire_loads(), 1))

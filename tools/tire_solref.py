@@ -41,11 +41,11 @@ def solrefs() -> dict:
     else:
         data.qpos[2] = 1.58
     mujoco.mj_forward(model, data)
-    stated = {
-        "tire_left": ("tire_stiffness_main", "tire_damping_main"),
-        "tire_right": ("tire_stiffness_main", "tire_damping_main"),
-        "tire_tail": ("tire_stiffness_tail", "tire_damping_tail"),
-    }
+    from mjroll.vehicles import DEFAULT_VEHICLE, vehicle_spec
+
+    # each wheel's tyre type names its stated constants (mjroll.mjcf_contract.TIRE_NAMES)
+    stated = {f"tire_{w.name}": (f"tire_stiffness_{w.tire}", f"tire_damping_{w.tire}")
+              for w in vehicle_spec(DEFAULT_VEHICLE).wheels}
     out = {}
     for i in range(data.ncon):
         c = data.contact[i]

@@ -16,6 +16,16 @@ force_data: forces.yaml           # mjroll.forces: rotors, airframe, engine deck
 gear_data: gear.yaml              # mjroll.gear: struts, brakes, runway friction, limits
 pilot_gains:
   paper: paper_pilot.yaml         # the paper pilot's gains for this aircraft
+wheels:
+  # The landing gear, in the order of every per-wheel array (mjroll.vehicles). Each wheel's
+  # MJCF elements are named from its name (arm_<name>, wheel_<name>, tire_<name>,
+  # strut_<name>, strut_top_/strut_bottom_<name>, tire_load_<name>: mjroll.mjcf_contract);
+  # strut: the gear data's section strut_<strut>; tire: the MJCF's tire_stiffness_<tire> and
+  # tire_damping_<tire> and the gear data's limits.tire_load_<tire>_lbf. [DOSSIER] s6: two
+  # main trailing-arm gears with brakes, a locked tail wheel without.
+  - {name: left, role: main, strut: main, tire: main, braked: true}
+  - {name: right, role: main, strut: main, tire: main, braked: true}
+  - {name: tail, role: tail, strut: tail, tire: tail, braked: false}
 limits:
   gross_weight_lb:
     min: 12000

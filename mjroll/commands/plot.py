@@ -25,14 +25,15 @@ def _read_history(path):
 
     import numpy as np
 
-    from mjroll.sim import HISTORY_CHANNELS
+    from mjroll.history import history_channels
+    from mjroll.layout import history_wheels
 
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh))
     if not rows:
         raise InputError(f"{path}: no samples")
     hist = {}
-    for name, column, factor, _ in HISTORY_CHANNELS:
+    for name, column, factor, _ in history_channels(history_wheels(rows[0])):
         if column in rows[0]:
             hist[name] = np.array([float(r[column]) if r[column] != "" else np.nan for r in rows]) * factor
     hist["phase"] = np.array([r.get("phase", "") for r in rows])

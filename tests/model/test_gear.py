@@ -42,7 +42,9 @@ import pytest
 import yaml
 
 from mjroll import config, gear, sim, units
-from mjroll.vehicle import WHEELS, Vehicle
+from mjroll.vehicle import Vehicle
+
+WHEELS = ("left", "right", "tail")   # the AH-64A's wheels (assets/apache/vehicle.yaml)
 
 FT = units.FT
 G = units.G0
@@ -67,7 +69,7 @@ def _stroke_at(force, strut):
 
 
 def _struts(v):
-    return (v.gear_data.strut_main, v.gear_data.strut_main, v.gear_data.strut_tail)
+    return (v.gear_data.struts["main"], v.gear_data.struts["main"], v.gear_data.struts["tail"])
 
 
 # --------------------------------------------------------------------------- parked
@@ -124,10 +126,8 @@ def test_static_stroke_is_the_gas_law_at_the_arm_statics():
     g = -m.opt.gravity
     loads = v.tire_loads()
     strokes = v.strut_strokes()
-    arms = ("main_arm_left", "main_arm_right", "tail_arm")
-    wheels = ("main_wheel_left", "main_wheel_right", "tail_wheel")
     for k, w in enumerate(WHEELS):
-        arm, wheel = m.body(arms[k]).id, m.body(wheels[k]).id
+        arm, wheel = m.body(f"arm_{w}").id, m.body(f"wheel_{w}").id
         pivot = d.xpos[arm]
         centre = d.xpos[wheel]
         contact = centre - np.array([0.0, 0.0, 0.5 * (centre[2] + v.gear.tire_radius[k])])
@@ -151,7 +151,7 @@ def test_hinge_torque_is_the_strut_law():
     v = Vehicle()
     m, d = v.model, v.data
     # MuJoCo's addresses by name (the MJCF's arm joints and strut tendons)
-    arms = ("main_arm_left", "main_arm_right", "tail_arm")
+    arms = ("arm_left", "arm_right", "arm_tail")
     arm_qpos = [int(m.joint(j).qposadr[0]) for j in arms]
     arm_dof = [int(m.joint(j).dofadr[0]) for j in arms]
     strut_id = [m.tendon(f"strut_{w}").id for w in ("left", "right", "tail")]
@@ -325,7 +325,7 @@ def test_orifice_linearised_at_the_drop_speed_is_the_dossiers_damping():
         v.apply_world_force_at_cg((0.0, 0.0, lift))
         v.step()
         fastest = max(fastest, v.strut_rates()[0])
-    strut = v.gear_data.strut_main
+    strut = v.gear_data.struts["main"]
     assert 2 * strut.orifice_compression * fastest == pytest.approx(50e3, rel=0.20)
 
 
@@ -474,7 +474,7 @@ def test_brakes_do_nothing_in_the_air():
     v.brake_command[:] = 1.0
     for _ in range(10):
         v.step()
-    arms = [v.model.body(a).id for a in ("main_arm_left", "main_arm_right")]
+    arms = [v.model.body(a).id for a in ("arm_left", "arm_right")]
     assert np.all(v.data.xfrc_applied[arms] == 0.0)
 
 

@@ -6,7 +6,7 @@ import pytest
 
 from mjroll import units
 from mjroll.physics_model import assets_dir
-from mjroll.vehicle import FUSELAGE_SITES, WHEELS, Vehicle
+from mjroll.vehicle import FUSELAGE_SITES, Vehicle
 
 
 @pytest.fixture(scope="module")
@@ -38,7 +38,7 @@ def test_every_element_is_named(vehicle):
 
 def test_named_sites_and_cameras_exist(vehicle):
     m = vehicle.model
-    for name in FUSELAGE_SITES + tuple(f"wheel_{w}" for w in WHEELS):
+    for name in FUSELAGE_SITES + tuple(f"wheel_{w}" for w in vehicle.wheel_names):
         assert m.site(name).id >= 0
     for cam in ("chase", "side", "cockpit", "tower"):
         assert m.camera(cam).id >= 0

@@ -61,9 +61,9 @@ def _geometry(mjcf):
     mujoco.mj_resetDataKeyframe(model, data, model.key("parked").id)
     mujoco.mj_forward(model, data)
     com = data.subtree_com[model.body("fuselage").id]
-    main = 0.5 * (data.xpos[model.body("main_wheel_left").id]
-                  + data.xpos[model.body("main_wheel_right").id])
-    tail = data.xpos[model.body("tail_wheel").id]
+    main = 0.5 * (data.xpos[model.body("wheel_left").id]
+                  + data.xpos[model.body("wheel_right").id])
+    tail = data.xpos[model.body("wheel_tail").id]
     return float(com[0]), float(com[2]), float(main[0]), float(tail[0]), float(main[2])
 
 

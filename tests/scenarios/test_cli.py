@@ -193,7 +193,10 @@ def test_same_scenario_twice_gives_identical_numbers():
     )
     a = sim.run(scenario)
     b = sim.run(scenario)
-    for name in sim.HISTORY_NAMES:
+    from mjroll.history import history_names
+    from mjroll.vehicles import vehicle_spec
+
+    for name in history_names(vehicle_spec(scenario.vehicle.model).wheel_names):
         np.testing.assert_array_equal(a.history[name], b.history[name], err_msg=name)
     for key, value in a.summary.items():
         if key not in ("wall_time", "real_time_factor"):

@@ -123,9 +123,9 @@ def test_the_history_row_against_mujocos_own_state(until):
     assert not s.advance(until=until)
     veh, fl = s.vehicle, s.flight
     m, d = veh.model, veh.data
-    recorder = sim.Recorder(2, m.nq)
+    recorder = sim.Recorder(2, m.nq, veh.wheel_names)
     recorder.record(veh, s.time, s.procedure.phase, 0.0, fl)
-    row = dict(zip(sim.HISTORY_NAMES, recorder.buffer[0]))
+    row = dict(zip(history.history_names(veh.wheel_names), recorder.buffer[0]))
     compiled = np.full_like(recorder.buffer[0], np.nan)
     history.record_row(compiled, s.time, d.qpos, d.qvel, 0.0, sim.Recorder.ground_args(veh),
                        sim.Recorder.flight_args(fl))

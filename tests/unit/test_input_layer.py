@@ -191,32 +191,41 @@ def test_every_force_parameter_has_a_sign_rule():
 
 # ------------------------------------------------------------------ the MJCF contract
 def test_mjcf_contract_lists_every_name_the_vehicle_looks_up():
+    # Every name mjroll/vehicle.py looks up in the model (a literal, or an f-string over a
+    # wheel name {w} or a tyre type {t}) must be in the contract: the fixed names, or the
+    # contract's per-wheel and per-tyre patterns themselves.
     from mjroll import vehicle
-    from mjroll.mjcf_contract import REQUIRED_NAMES
+    from mjroll.mjcf_contract import FIXED_NAMES, TIRE_NAMES, WHEEL_NAMES
 
     source = (ROOT / "mjroll" / "vehicle.py").read_text()
     found = set()
-    for line in source.splitlines():
-        wheels = ("left", "right") if '("left", "right")' in line else vehicle.WHEELS
-        for kind, name in re.findall(
-                r"\bm\.(site|body|joint|geom|tendon|sensor|key)\(f?\"([^\"]+)\"\)", line):
-            names = [name.replace("{w}", w) for w in wheels] if "{w}" in name else [name]
-            found.update((kind, n) for n in names)
-    found.update(("numeric", n) for n in re.findall(r"numeric\(\"([^\"]+)\"\)", source))
+    for kind, name in re.findall(
+            r"\bm\.(site|body|joint|geom|tendon|sensor|key)\(f?\"([^\"]+)\"\)", source):
+        found.add((kind, name))
+    found.update(("numeric", n) for n in re.findall(r"numeric\(f?\"([^\"]+)\"\)", source))
     found.update(("site", n) for n in vehicle.FUSELAGE_SITES)
-    for names, kind in ((re.search(r"wheel_joints = (\([^)]*\))", source), "joint"),
-                        (re.search(r"arm_joints = (\([^)]*\))", source), "joint"),
-                        (re.search(r"m\.geom\(g\)\.id for g in (\([^)]*\))", source), "geom")):
-        found.update((kind, n) for n in eval(names.group(1)))  # a literal tuple of names
-    assert len(found) > 30
-    missing = sorted((k, n) for k, n in found if n not in REQUIRED_NAMES[k])
+    found.update(("geom", n) for n in eval(
+        re.search(r"m\.geom\(g\)\.id for g in (\([^)]*\))", source).group(1)))
+    assert len(found) > 20
+    assert any("{w}" in n for _, n in found) and any("{t}" in n for _, n in found)
+
+    def listed(kind, name):
+        if "{w}" in name:
+            return name in WHEEL_NAMES.get(kind, ())
+        if "{t}" in name:
+            return name in TIRE_NAMES.get(kind, ())
+        return name in FIXED_NAMES[kind]
+
+    missing = sorted((k, n) for k, n in found if not listed(k, n))
     assert not missing
 
 
 def test_mjcf_contract_reads_the_bundled_scene_and_refuses_a_rename(tmp_path):
     from mjroll.mjcf_contract import MjcfNameError, check_mjcf_names
+    from mjroll.vehicles import vehicle_spec
 
-    check_mjcf_names(ROOT / "assets" / "runway_scene.xml")
+    wheels = vehicle_spec("apache").wheels
+    check_mjcf_names(ROOT / "assets" / "runway_scene.xml", wheels)
     for name in ("apache.xml", "runway_scene.xml"):
         (tmp_path / name).write_text((ROOT / "assets" / name).read_text())
     xml = tmp_path / "apache.xml"
@@ -224,7 +233,7 @@ def test_mjcf_contract_reads_the_bundled_scene_and_refuses_a_rename(tmp_path):
                    .replace('name="strut_left"', 'name="strut_l"'))
     with pytest.raises(MjcfNameError, match=r"<tendon name='strut_left'>: missing from the MJCF "
                                             r"\(apache.xml, runway_scene.xml\)"):
-        check_mjcf_names(tmp_path / "runway_scene.xml")
+        check_mjcf_names(tmp_path / "runway_scene.xml", wheels)
 
 
 # ------------------------------------------------------------------ the speeds cache

@@ -65,15 +65,24 @@ def test_modules_bind_the_declared_constants():
 
 
 def test_the_history_row_declares_its_columns():
-    from mjroll import sim
+    from mjroll import history
 
-    assert sim.HISTORY_NAMES == layout.HISTORY.names
-    assert len(sim.HISTORY_CHANNELS) == layout.HISTORY.size == 38
+    wheels = ("left", "right", "tail", "nose")   # any wheel list: 29 channels + 3 per wheel
+    row = layout.history_layout(wheels)
+    assert history.history_names(wheels) == row.names
+    assert len(history.history_channels(wheels)) == row.size == 29 + 3 * 4
+    assert layout.HISTORY.size == layout.H_WHEELS == 29
+    # the per-wheel block: quantity q of wheel k of n at H_WHEELS + q n + k
+    assert row.offset("wheel_height_nose") == 29 + 3
+    assert row.offset("tire_load_left") == 29 + 4
+    assert row.offset("strut_stroke_right") == 29 + 2 * 4 + 1
+    assert layout.history_wheels(row.names) == wheels
+    assert layout.history_wheels([c[1] for c in history.history_channels(wheels)]) == wheels
     suffix_factor = {"_s": 1.0, "_ft": 0.3048, "_kt": 1852.0 / 3600.0, "_fpm": 0.3048 / 60,
                      "_deg": math.pi / 180, "_deg_s": math.pi / 180, "_lbf": 4.4482216152605,
                      "_in": 0.0254, "_pct": 0.01, "_shp": 745.69987158227022,
                      "_ft_s": 0.3048, "factor": 1.0}
-    for name, column, factor, fmt in sim.HISTORY_CHANNELS:
+    for name, column, factor, fmt in history.history_channels(wheels):
         suffix = max((s for s in suffix_factor if column.endswith(s)), key=len)
         assert factor == pytest.approx(suffix_factor[suffix], rel=1e-12), column
         assert fmt.format(1.0)

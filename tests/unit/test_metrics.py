@@ -11,11 +11,12 @@ first fine instant where the condition holds).
 import numpy as np
 import pytest
 
-from mjroll.metrics import OUTCOME_HINTS, REQUIRED_KEYS, takeoff_metrics
+from mjroll.metrics import OUTCOME_HINTS, required_keys, takeoff_metrics
 from mjroll.units import FPM, FT, KT
 
 TOSS = 61.0 * KT
 WHEELS = ("wheel_height_left", "wheel_height_right", "wheel_height_tail")
+ROLES = {"left": "main", "right": "main", "tail": "tail"}   # the test histories' wheels
 ORACLE_STEP = 1e-4   # [s]
 
 
@@ -139,6 +140,7 @@ def failure_event(history, height=None):
 def metrics(history, failure_height=None, **kw):
     kw.setdefault("toss", TOSS)
     kw.setdefault("contingency_limit", 150.0)  # a 2.5-min rating (test input)
+    kw.setdefault("wheel_roles", ROLES)
     if kw.get("kind", "continued_takeoff") == "continued_takeoff" and "failure" not in kw:
         kw["failure"] = failure_event(history, failure_height)
     return takeoff_metrics(history, **kw)
@@ -159,7 +161,8 @@ def test_liftoff_interpolated_by_hand():
         "wheel_height_tail": np.array([0.0, 0.1, 0.5, 1.0]),
         "phase": np.array(["ground_roll", "ground_roll", "aeo_climb", "aeo_climb"]),
     }
-    m = takeoff_metrics(h, toss=TOSS, kind="all_engines_takeoff", contingency_limit=150.0)
+    m = takeoff_metrics(h, toss=TOSS, kind="all_engines_takeoff", contingency_limit=150.0,
+                        wheel_roles=ROLES)
     f = (0.3048 - 0.1) / 0.4    # the tail wheel, the largest fraction of the three
     assert m["liftoff_time"] == pytest.approx(1.0 + f, abs=1e-12)
     assert m["liftoff_distance"] == pytest.approx(10.0 + 20.0 * f, abs=1e-12)
@@ -383,12 +386,12 @@ def test_every_prefix_is_handled(kind):
 
 
 def test_empty_history():
-    m = metrics({k: np.array([]) for k in REQUIRED_KEYS})
+    m = metrics({k: np.array([]) for k in required_keys(ROLES)})
     assert m["liftoff_distance"] is None and m["cto_distance"] is None
     assert m["outcome_hint"] == "toss_not_reached"
 
 
-@pytest.mark.parametrize("key", REQUIRED_KEYS)
+@pytest.mark.parametrize("key", required_keys(ROLES))
 def test_missing_key_is_named(key):
     h = build_run()
     fail = failure_event(h)

@@ -9,7 +9,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from mjroll.sim import HISTORY_CHANNELS, TRAJECTORY_UNITS, RunResult
+from mjroll.history import history_channels
+from mjroll.sim import RunResult, trajectory_units
+
+WHEELS = ("left", "right", "tail", "nose")   # any wheel names
 
 SUFFIX_SI = {"s": "s", "ft": "m", "in": "m", "kt": "m/s", "fpm": "m/s", "ft_s": "m/s",
              "deg": "rad", "deg_s": "rad/s", "lbf": "N", "shp": "W", "pct": "1"}
@@ -22,9 +25,9 @@ def _si_of(column):
     return "1"  # no suffix: a plain number (the ground-effect factor)
 
 
-@pytest.mark.parametrize("name,column", [(c[0], c[1]) for c in HISTORY_CHANNELS])
+@pytest.mark.parametrize("name,column", [(c[0], c[1]) for c in history_channels(WHEELS)])
 def test_every_trajectory_column_has_the_si_unit_of_its_output_suffix(name, column):
-    assert TRAJECTORY_UNITS[name] == _si_of(column)
+    assert trajectory_units(WHEELS)[name] == _si_of(column)
 
 
 def test_run_result_is_frozen_and_keeps_history():
