@@ -288,7 +288,8 @@ def takeoff_metrics(
         - ``cdp_distance`` [m], ``cdp_time`` [s], ``cdp_speed`` [m/s] (from ``cdp``)
         - ``engine_failure_time`` [s], ``engine_failure_distance`` [m],
           ``engine_failure_height`` [m], ``engine_failure_airspeed`` [m/s] (from ``failure``)
-        - ``min_wheel_height`` [m], ``min_wheel_height_wheel`` (``"main"`` or ``"tail"``),
+        - ``min_wheel_height`` [m], ``min_wheel_height_wheel`` (``"main"``, or the role of the
+          lowest other wheel: ``"tail"``, ``"nose"``),
           ``min_wheel_height_distance`` [m], ``min_wheel_height_time`` [s] (after the failure)
         - ``cto_distance`` [m], ``cto_time`` [s], ``failure_to_end_time`` [s] (CTO)
         - ``takeoff_distance`` [m], ``takeoff_time`` [s] (all-engines takeoff)

@@ -91,6 +91,7 @@ import numpy as np
 
 from mjroll import config, forking, sim, speeds, units
 from mjroll.executor import map_jobs
+from mjroll.layout import history_wheels
 from mjroll.optimize_report import (  # noqa: F401 - the outputs, re-exported
     _summary_run, DEFAULT_SCENARIOS, OBJECTIVES, OptimizeError, parse_speed_range,
     POINTS_FILE, points_file, points_for_output, run_fingerprint, RUNWAY_FIGURE,
@@ -127,8 +128,8 @@ MONOTONE_NOISE = 1.0 * FT
 """[m] how much lower a higher CDP's path may go before the bracket counts as not monotone."""
 
 STATUSES = ("ok", "inconclusive", "failed")
-_HISTORY_KEYS = ("time", "x", "tas", "climb_rate", "wheel_height_left", "wheel_height_right",
-                 "wheel_height_tail", "phase")
+_HISTORY_KEYS = ("time", "x", "tas", "climb_rate", "phase")
+"""The history channels a point keeps (with every ``wheel_height_<w>`` of the vehicle)."""
 
 
 def _scenario_path(base):
@@ -237,8 +238,7 @@ def cto_run(base_scenario, liftoff_speed, cdp_height, *, keep_history=False, for
     oei = np.flatnonzero(h["phase"] == "oei")
     minima = []
     if oei.size:
-        low = np.fmin(np.fmin(h["wheel_height_left"], h["wheel_height_right"]),
-                      h["wheel_height_tail"])[int(oei[0]):]
+        low = np.minimum.reduce([h[f"wheel_height_{w}"] for w in history_wheels(h)])[int(oei[0]):]
         minima = _local_minima(low)
     out = {
         "liftoff_speed": float(liftoff_speed),
@@ -259,7 +259,8 @@ def cto_run(base_scenario, liftoff_speed, cdp_height, *, keep_history=False, for
         "wall_time": s.get("wall_time"),
     }
     if keep_history:
-        out["history"] = {k: h[k] for k in _HISTORY_KEYS}
+        out["history"] = {k: h[k] for k in _HISTORY_KEYS
+                          + tuple(f"wheel_height_{w}" for w in history_wheels(h))}
     return out
 
 

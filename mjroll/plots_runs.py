@@ -10,38 +10,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from mjroll.plots_takeoff import _channel, _finite, _new_figure, _not_recorded, _save, HEIGHT_35FT
+from mjroll.plots_takeoff import (_channel, _finite, _lowest_wheel_height, _new_figure,
+                                  _not_recorded, _save, HEIGHT_35FT)
 from mjroll.units import FT, KT
 
 __all__ = ["plot_trajectories", "plot_optimum", "plot_exposure", "RUNWAY_STATUS_LEGEND",
            "RUNWAY_NOT_POSSIBLE_LABEL", "plot_runway_optimum"]
 
 
-def _min_wheel_height(history):
-    """Return the lowest of the recorded wheel heights at each sample [m], or None.
-
-    Parameters
-    ----------
-    history : mapping
-        Time-history dict with ``wheel_height_left``, ``wheel_height_right`` and/or
-        ``wheel_height_tail`` [m].
-
-    Returns
-    -------
-    numpy.ndarray or None
-        Sample-wise minimum ignoring NaN (NaN only where every wheel is NaN), or None when
-        no wheel height is recorded.
-    """
-    wheels = [_channel(history, k) for k in
-              ("wheel_height_left", "wheel_height_right", "wheel_height_tail")]
-    wheels = [w for w in wheels if w is not None]
-    if not wheels:
-        return None
-    n = min(len(w) for w in wheels)
-    out = wheels[0][:n].copy()
-    for w in wheels[1:]:
-        out = np.fmin(out, w[:n])
-    return out
+_min_wheel_height = _lowest_wheel_height   # the one lowest-wheel-height reduction
 
 
 def _value_at(x, y, x0):

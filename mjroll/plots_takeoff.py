@@ -29,8 +29,8 @@ _TAKEOFF_PANELS = (
     (("longitudinal_cyclic",), "longitudinal cyclic [deg]", DEG),
     (("tas",), "true airspeed [kt]", KT),
     (("pitch",), "pitch [deg]", DEG),
-    (("wheel_height_left", "wheel_height_right"), "main-gear wheel height [ft]", FT),
-    (("wheel_height_tail",), "tail wheel height [ft]", FT),
+    ("<main wheels>", "main-gear wheel height [ft]", FT),
+    ("<other wheels>", "tail wheel height [ft]", FT),
     (("climb_rate",), "rate of climb [ft/min]", FPM),
     (("x",), "distance [ft]", FT),
     (("lateral_cyclic",), "lateral cyclic [deg]", DEG),
@@ -42,7 +42,59 @@ _TAKEOFF_PANELS = (
 
 __all__ = ["FIGURE_FORMATS", "NOT_RECORDED", "HEIGHT_35FT", "figure_format", "plot_takeoff",
            "plot_power_curve"]
-_LINE_LABELS = {"wheel_height_left": "left", "wheel_height_right": "right"}
+
+
+def _lowest_wheel_height(history):
+    """Return the lowest of the recorded wheel heights at each sample [m], or None.
+
+    Parameters
+    ----------
+    history : mapping
+        Time-history dict with the ``wheel_height_<w>`` of its vehicle's wheels [m].
+
+    Returns
+    -------
+    numpy.ndarray or None
+        Sample-wise minimum ignoring NaN (NaN only where every wheel is NaN), or None when
+        no wheel height is recorded.
+    """
+    from mjroll.layout import history_wheels
+
+    wheels = [_channel(history, f"wheel_height_{w}") for w in history_wheels(history)]
+    wheels = [w for w in wheels if w is not None]
+    if not wheels:
+        return None
+    n = min(len(w) for w in wheels)
+    out = wheels[0][:n].copy()
+    for w in wheels[1:]:
+        out = np.fmin(out, w[:n])
+    return out
+
+
+def _lowest_wheel(history, n):
+    """The lowest recorded wheel height at each sample [m] (NaN where none is), or None."""
+    low = _lowest_wheel_height(history)
+    return None if low is None or len(low) != n else low
+
+
+def _wheel_panels(history, wheel_roles):
+    """The keys and labels of panels (f) and (g): the main wheels' heights and the other
+    wheels' (named by their role: tail or nose), from ``wheel_roles`` ({wheel: role}); without
+    roles, every recorded wheel in (f) and their lowest in (g)."""
+    from mjroll.layout import history_wheels
+
+    if not wheel_roles:
+        wheels = history_wheels(history)
+        return ((tuple(f"wheel_height_{w}" for w in wheels), "wheel heights [ft]"),
+                (("<lowest>",), "lowest wheel height [ft]"))
+    main = tuple(f"wheel_height_{w}" for w, r in wheel_roles.items() if r == "main")
+    others = {w: r for w, r in wheel_roles.items() if r != "main"}
+    kinds = sorted(set(others.values()))
+    name = kinds[0] if len(kinds) == 1 else "/".join(kinds)
+    label = f"{name} wheel height [ft]" if len(others) == 1 else f"{name} wheel heights [ft]"
+    return ((main, "main-gear wheel height [ft]"),
+            (tuple(f"wheel_height_{w}" for w in others), label))
+
 _ROWS, _COLS = 7, 2
 
 
@@ -257,7 +309,7 @@ def _panel_letter(i):
 # --------------------------------------------------------------------------------------------
 
 
-def _takeoff_figure(history, *, title=None, toss=None, cdp_height=None):
+def _takeoff_figure(history, *, title=None, toss=None, cdp_height=None, wheel_roles=None):
     """Build the 7 x 2 panel time-history figure of a continued roll-on takeoff.
 
     Parameters
@@ -266,8 +318,7 @@ def _takeoff_figure(history, *, title=None, toss=None, cdp_height=None):
         Equal-length numpy arrays in SI: ``time`` [s], ``collective``,
         ``longitudinal_cyclic``, ``lateral_cyclic``, ``pedal`` [rad], ``torque``
         [fraction, 1.0 = 100 %], ``tas`` [m/s], ``pitch``, ``roll``, ``yaw`` [rad],
-        ``wheel_height_left``, ``wheel_height_right``, ``wheel_height_tail`` [m],
-        ``climb_rate`` [m/s], ``x``, ``y`` [m] and ``phase`` (array of str). Missing
+        ``wheel_height_<w>`` of each wheel [m], ``climb_rate`` [m/s], ``x``, ``y`` [m] and ``phase`` (array of str). Missing
         channels give an empty panel reading "not recorded"; NaN samples are allowed.
     title : str, optional
         Figure title.
@@ -275,6 +326,10 @@ def _takeoff_figure(history, *, title=None, toss=None, cdp_height=None):
         Takeoff safety speed V_TOSS [m/s], drawn dashed on the airspeed panel.
     cdp_height : float, optional
         Critical decision point height [m], drawn dashed on the tail-wheel panel.
+    wheel_roles : mapping of str -> str, optional
+        The vehicle's wheels, name -> role (``main``, ``tail``, ``nose``; a run's
+        ``summary.json`` ``wheels``): panel (f) the main wheels, (g) the others. Without it,
+        (f) shows every recorded wheel and (g) the lowest of them.
 
     Returns
     -------
@@ -297,16 +352,21 @@ def _takeoff_figure(history, *, title=None, toss=None, cdp_height=None):
     grid = np.array(axes, dtype=object).reshape(_COLS, _ROWS).T
     changes = _phase_changes(history, t)
 
+    wheel_panels = dict(zip(("<main wheels>", "<other wheels>"),
+                            _wheel_panels(history, wheel_roles)))
     for i, (ax, (keys, label, unit)) in enumerate(zip(axes, _TAKEOFF_PANELS)):
+        height_panel = keys == "<other wheels>"   # the one with the 35-ft and CDP lines
+        if keys in wheel_panels:
+            keys, label = wheel_panels[keys]
         ax.set_title(f"{_panel_letter(i)} {label}", loc="left", fontsize=9)
         ax.grid(True, alpha=0.3)
         ax.tick_params(labelsize=8)
         plotted = 0
         for key in keys:
-            y = _channel(history, key, n)
+            y = (_lowest_wheel(history, n) if key == "<lowest>" else _channel(history, key, n))
             if y is None:
                 continue
-            ax.plot(t, y / unit, lw=1.2, label=_LINE_LABELS.get(key, key))
+            ax.plot(t, y / unit, lw=1.2, label=key.removeprefix("wheel_height_"))
             plotted += 1
         if plotted == 0:
             _not_recorded(ax)
@@ -316,7 +376,7 @@ def _takeoff_figure(history, *, title=None, toss=None, cdp_height=None):
             ax.axhline(toss / KT, color="k", ls="--", lw=0.9)
             ax.annotate("TOSS", xy=(0.99, toss / KT), xycoords=("axes fraction", "data"),
                         ha="right", va="bottom", fontsize=7)
-        if keys == ("wheel_height_tail",):
+        if height_panel:
             ax.axhline(HEIGHT_35FT / FT, color="k", ls="--", lw=0.9)
             ax.annotate("35 ft", xy=(0.99, HEIGHT_35FT / FT),
                         xycoords=("axes fraction", "data"), ha="right", va="bottom",
@@ -346,7 +406,8 @@ def _takeoff_figure(history, *, title=None, toss=None, cdp_height=None):
     return fig
 
 
-def plot_takeoff(history, out_path, *, title=None, toss=None, cdp_height=None, dpi=110):
+def plot_takeoff(history, out_path, *, title=None, toss=None, cdp_height=None, dpi=110,
+                 wheel_roles=None):
     """Write the continued roll-on takeoff time histories as one multi-panel figure.
 
     The layout follows the paper's Fig. 5: 7 rows x 2 columns against a shared time axis,
@@ -371,13 +432,16 @@ def plot_takeoff(history, out_path, *, title=None, toss=None, cdp_height=None, d
         Critical decision point height [m], dashed on panel (g) with the 35 ft line.
     dpi : float, optional
         Resolution [dots per inch].
+    wheel_roles : mapping of str -> str, optional
+        As for :func:`_takeoff_figure`.
 
     Returns
     -------
     pathlib.Path
         The path written.
     """
-    fig = _takeoff_figure(history, title=title, toss=toss, cdp_height=cdp_height)
+    fig = _takeoff_figure(history, title=title, toss=toss, cdp_height=cdp_height,
+                          wheel_roles=wheel_roles)
     return _save(fig, out_path, dpi)
 
 

@@ -68,7 +68,7 @@ PHASE_NAMES = {"ground_roll": "ground roll", "aeo_climb": "climb, all engines",
 
 PANELS = (
     # (history keys, label, SI -> panel unit divisor)
-    (("wheel_height_left", "wheel_height_tail"), "wheel height [ft]", 0.3048),
+    (("<main>", "<other>"), "wheel height [ft]", 0.3048),   # lowest main / lowest other wheel
     (("tas",), "airspeed [kt]", 1852.0 / 3600.0),
     (("torque",), "torque [%]", 0.01),
     (("rotor_speed",), "rotor speed [%]", 0.01),
@@ -323,7 +323,9 @@ class _PanelStrip:
     """The strip of Fig. 5 panels: axes drawn once (matplotlib Agg), curves per frame (PIL)."""
 
     def __init__(self, history: dict, width: int, height: int, t_start: float, t_end: float,
-                 events: list[Event]):
+                 events: list[Event], wheel_groups=((), ())):
+        """``wheel_groups``: (names of the main wheels, names of the others), whose lowest
+        heights the wheel-height panel draws."""
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
 
@@ -346,12 +348,16 @@ class _PanelStrip:
             ax.set_xlim(t_start, t_end if t_end > t_start else t_start + 1.0)
             values = []
             for key in keys:
-                y = np.asarray(history.get(key, np.full(len(t), np.nan)), dtype=float) / unit
-                if key == "wheel_height_left" and "wheel_height_right" in history:  # main gear
-                    y = np.minimum(y, np.asarray(history["wheel_height_right"], float) / unit)
+                group = dict(zip(("<main>", "<other>"), wheel_groups)).get(key)
+                if group is not None:   # the group's lowest wheel
+                    ys = [np.asarray(history[f"wheel_height_{w}"], dtype=float) for w in group
+                          if f"wheel_height_{w}" in history]
+                    y = (np.minimum.reduce(ys) if ys else np.full(len(t), np.nan)) / unit
+                else:
+                    y = np.asarray(history.get(key, np.full(len(t), np.nan)), dtype=float) / unit
                 values.append(y)
                 ax.plot(t, y, color=(0.5, 0.5, 0.5), lw=0.6)
-            if keys[0].startswith("wheel_height"):
+            if keys[0] == "<main>":
                 for h, colour in zip(HEIGHT_MARKS_FT, HEIGHT_MARK_COLOURS):
                     ax.axhline(h, color=colour[:3], lw=0.6, ls="--")
                 for k_, (name, colour) in enumerate((("main", "white"), ("tail", (0.47, 0.78, 1.0)))):

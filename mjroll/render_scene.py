@@ -195,7 +195,10 @@ class HistoryRenderer:
         if panels:
             ts = self.time[0] if t_start is None else max(float(t_start), self.time[0])
             te = self.time[-1] if t_end is None else min(float(t_end), self.time[-1])
-            self._panels = (y, strip_h, _PanelStrip(history, width, strip_h, ts, te, self.events))
+            self._panels = (y, strip_h, _PanelStrip(
+                history, width, strip_h, ts, te, self.events,
+                wheel_groups=(tuple(w for w, m in zip(self._wheels, self._main) if m),
+                              tuple(w for w, m in zip(self._wheels, self._main) if not m))))
         self._fonts = {}
         self._probe = None
         self._reserved_rows = 0  # rows under the telemetry box (set when it is drawn)

@@ -167,7 +167,8 @@ class Trimmer:
         st[ST_P] = st[ST_Q] = st[ST_R] = 0.0
         st[ST_R20], st[ST_R21], st[ST_R22] = rot[2]
         # CG height such that the lowest undeformed tyre is wheel_height above the runway
-        low = min(float(rot[2] @ self.wheels_body[k]) - self.tire_radii[k] for k in range(3))
+        low = min(float(rot[2] @ self.wheels_body[k]) - self.tire_radii[k]
+                  for k in range(len(self.tire_radii)))
         st[ST_Z] = wheel_height - low
         return rot
 

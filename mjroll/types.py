@@ -39,8 +39,8 @@ class Observation:
     pitch_rate: float = 0.0         # [rad/s]
     yaw_rate: float = 0.0           # [rad/s]
     lateral_speed: float = 0.0      # [m/s] + to the right (toward -y)
-    wheel_height_main: float = 0.0  # [m] lower of the two main wheels
-    wheel_height_tail: float = 0.0  # [m]
+    wheel_height_main: float = 0.0  # [m] lowest wheel of role main (the vehicle's wheels list)
+    wheel_height_tail: float = 0.0  # [m] lowest of the other wheels (tail or nose)
     wheel_height_min: float = 0.0   # [m] lowest of all wheels
     on_ground: bool = True          # some tyre carries load
     disc_tilt: float = 0.0          # [rad] forward tilt of the main rotor's tip-path plane from

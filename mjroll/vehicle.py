@@ -23,6 +23,14 @@ Gear: each step, before ``mj_step``, the compiled kernel :func:`mjroll.gear_kern
 applies the struts, brakes and rolling resistance (the laws and why they are applied this
 way: :mod:`mjroll.gear_kernel`); :func:`mjroll.gear_kernel.post_step` checks the step. The
 physics model (the scene without visual geoms, cached) is :mod:`mjroll.physics_model`'s.
+
+Wheels: the vehicle's ``wheels`` list (its manifest, :class:`mjroll.vehicles.WheelSpec`) sets
+the gear: every per-wheel array (tyre loads, wheel heights, strut strokes, the kernels'
+index and geometry rows) has one entry per wheel in list order (:attr:`Vehicle.wheel_names`),
+each wheel's MuJoCo names come from its name (:data:`mjroll.mjcf_contract.WHEEL_NAMES`), its
+strut parameters from the gear data's ``strut_<type>`` section, its tyre constants from the
+MJCF's ``tire_stiffness_<type>``/``tire_damping_<type>``, and :attr:`Vehicle.brake_command`
+has one entry per braked wheel.
 """
 
 from __future__ import annotations

@@ -50,7 +50,7 @@ def cmd_plot(args) -> int:
         raise InputError(f"{run_dir}: no history.csv (write one with mjroll run --out {run_dir})")
     out = outputs.prepare_file(args.out if args.out else run_dir / "takeoff.png", FIGURE_FORMATS)
     hist = _read_history(history_path)
-    toss = cdp = None
+    toss = cdp = roles = None
     summary_path = run_dir / "summary.json"
     title = run_dir.name
     if summary_path.is_file():
@@ -58,6 +58,7 @@ def cmd_plot(args) -> int:
         toss = s.get("toss_kt") and s["toss_kt"] * units.KT
         cdp = s.get("cdp_height_ft") and s["cdp_height_ft"] * units.FT
         title = s.get("scenario", title)
-    path = plot_takeoff(hist, out, title=title, toss=toss, cdp_height=cdp)
+        roles = s.get("wheels")   # {wheel: role}, written by mjroll run
+    path = plot_takeoff(hist, out, title=title, toss=toss, cdp_height=cdp, wheel_roles=roles)
     print(f"wrote {path}")
     return 0

@@ -18,7 +18,7 @@ LAYERS = {
     "units": 1, "frames": 1, "_jit": 1, "params": 1, "layout": 1,
     "errors": 1, "yamlio": 1, "suffixes": 1,  # the input layer: error base, reader, suffixes
     "atmosphere": 2,
-    "config": 3, "types": 3, "pilots": 3, "vehicles": 3,
+    "config": 3, "types": 3, "pilots": 3, "vehicles": 3, "summary_fields": 3,
     "scenario_schema": 3, "scenario_load": 3, "scenario_export": 3, "mjcf_contract": 3,
     "controllers": 3,  # the pilots package (mjroll.controllers): config, types, input layer
     "outputs": 3,  # output files and provenance: beside the configuration (sim.py writes)

@@ -13,6 +13,8 @@ from mjroll.units import DEG, FPM, FT, KT  # noqa: E402
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
+ROLES = {"left": "main", "right": "main", "tail": "tail"}   # the test history's wheels
+
 PANEL_LABELS = [
     "(a) collective [deg]",
     "(b) torque [%]",
@@ -76,14 +78,14 @@ def test_import_is_cheap():
 
 
 def test_takeoff_figure_has_14_labelled_axes():
-    fig = plots._takeoff_figure(make_history(), title="t", toss=30 * KT, cdp_height=15 * FT)
+    fig = plots._takeoff_figure(make_history(), wheel_roles=ROLES, title="t", toss=30 * KT, cdp_height=15 * FT)
     assert len(fig.axes) == 14
     assert [ax.get_title(loc="left") for ax in fig.axes] == PANEL_LABELS
 
 
 def test_takeoff_figure_converts_to_edge_units():
     hist = make_history()
-    fig = plots._takeoff_figure(hist)
+    fig = plots._takeoff_figure(hist, wheel_roles=ROLES)
     by_label = {ax.get_title(loc="left"): ax for ax in fig.axes}
     expected = {
         "(a) collective [deg]": hist["collective"] / DEG,
@@ -102,7 +104,7 @@ def test_takeoff_figure_converts_to_edge_units():
 
 
 def test_takeoff_reference_lines():
-    fig = plots._takeoff_figure(make_history(), toss=30 * KT, cdp_height=15 * FT)
+    fig = plots._takeoff_figure(make_history(), wheel_roles=ROLES, toss=30 * KT, cdp_height=15 * FT)
     tail = fig.axes[6]
     levels = {round(float(np.atleast_1d(ln.get_ydata())[0]), 9) for ln in tail.get_lines()
               if ln.get_linestyle() == "--"}
@@ -114,7 +116,7 @@ def test_takeoff_reference_lines():
 
 def test_takeoff_phase_changes_marked():
     hist = make_history()
-    fig = plots._takeoff_figure(hist)
+    fig = plots._takeoff_figure(hist, wheel_roles=ROLES)
     t = hist["time"]
     change_times = {t[50], t[100]}
     for ax in fig.axes:
@@ -136,7 +138,7 @@ def test_takeoff_missing_channels(tmp_path):
     hist = make_history()
     for key in ("torque", "pedal", "wheel_height_left", "wheel_height_right", "phase", "y"):
         del hist[key]
-    fig = plots._takeoff_figure(hist)
+    fig = plots._takeoff_figure(hist, wheel_roles=ROLES)
     assert len(fig.axes) == 14
     by_label = {ax.get_title(loc="left"): ax for ax in fig.axes}
     for label in ("(b) torque [%]", "(k) pedal (tail-rotor collective) [deg]",
@@ -150,7 +152,7 @@ def test_takeoff_empty_and_no_time(tmp_path):
     assert_png(plots.plot_takeoff({}, tmp_path / "empty.png"))
     hist = make_history()
     del hist["time"]
-    fig = plots._takeoff_figure(hist)
+    fig = plots._takeoff_figure(hist, wheel_roles=ROLES)
     assert len(fig.axes) == 14
     assert_png(plots.plot_takeoff(hist, tmp_path / "notime.png"))
 
@@ -168,7 +170,7 @@ def test_takeoff_nans(tmp_path):
 def test_takeoff_wrong_length_channel_is_not_recorded():
     hist = make_history()
     hist["pitch"] = hist["pitch"][:10]
-    fig = plots._takeoff_figure(hist)
+    fig = plots._takeoff_figure(hist, wheel_roles=ROLES)
     assert "not recorded" in [txt.get_text() for txt in fig.axes[4].texts]
 
 
@@ -256,7 +258,21 @@ def test_accepts_str_path(tmp_path):
 
 def test_does_not_touch_pyplot_state():
     # figures are built without pyplot, so nothing is registered with it
-    plots._takeoff_figure(make_history())
+    plots._takeoff_figure(make_history(), wheel_roles=ROLES)
     if "matplotlib.pyplot" in sys.modules:
         import matplotlib.pyplot as plt
         assert plt.get_fignums() == []
+
+
+def test_wheel_panels_follow_the_roles_and_fall_back_to_all_wheels():
+    hist = make_history()
+    hist["wheel_height_nose"] = hist["wheel_height_tail"] + 0.1
+    roles = {"left": "main", "right": "main", "nose": "nose"}
+    titles = [ax.get_title(loc="left") for ax in plots._takeoff_figure(hist, wheel_roles=roles).axes]
+    assert titles[5:7] == ["(f) main-gear wheel height [ft]", "(g) nose wheel height [ft]"]
+    fig = plots._takeoff_figure(hist)   # no roles: every wheel, then the lowest
+    assert [ax.get_title(loc="left") for ax in fig.axes][5:7] == [
+        "(f) wheel heights [ft]", "(g) lowest wheel height [ft]"]
+    assert [ln.get_label() for ln in fig.axes[5].lines][:4] == ["left", "right", "tail", "nose"]
+    lowest = np.minimum.reduce([hist[f"wheel_height_{w}"] for w in ("left", "right", "tail", "nose")])
+    np.testing.assert_allclose(fig.axes[6].lines[0].get_ydata(), lowest / FT)
