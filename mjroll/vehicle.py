@@ -705,7 +705,11 @@ class Vehicle:
         main = self.main_wheels
         x_main, z_main = np.mean(wheels[main, 0]), np.mean(bottoms[main])
         x_tail, z_tail = np.mean(wheels[~main, 0]), np.mean(bottoms[~main])
-        pitch = math.atan2(z_tail - z_main, x_main - x_tail)
+        # (the other wheels may be behind the mains, a tail wheel, or ahead, a nose wheel)
+        if x_main > x_tail:
+            pitch = math.atan2(z_tail - z_main, x_main - x_tail)
+        else:
+            pitch = math.atan2(z_main - z_tail, x_tail - x_main)
         q = self._root_qpos
         d.qpos[q + 3:q + 7] = (math.cos(pitch / 2), 0.0, -math.sin(pitch / 2), 0.0)
         rot = self.rotation()
