@@ -85,7 +85,8 @@ class RunResult:
         SI scalars, with the strings ``outcome`` and ``reason`` too.
     trajectory : dict of str -> ndarray
         Equal-length arrays, one per channel of the vehicle's history row
-        (:func:`mjroll.layout.history_layout`; NaN where a channel does not apply), plus ``phase`` (array of str) and ``qpos`` ((n, nq) MuJoCo positions).
+        (:func:`mjroll.layout.history_layout`; NaN where a channel does not apply), plus
+        ``phase`` (array of str) and ``qpos`` ((n, nq) MuJoCo positions).
         Also reached as ``history``.
     units : dict of str -> str
         The SI unit of each trajectory column (:func:`trajectory_units`).
