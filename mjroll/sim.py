@@ -40,125 +40,17 @@ from mjroll.procedures import (  # noqa: F401
     AllEnginesTakeoff, CategoryATakeoff, ContinuedTakeoff, FixedControls,
     Parked, Procedure, Takeoff, Tow, available_procedures, procedure_class,
 )
-from mjroll.vehicle import WHEELS, SimulationError, Vehicle
+from mjroll.vehicle import SimulationError, Vehicle
 
 # --------------------------------------------------------------------------- channels
 # History channels (SI name, output column, factor that divides the SI value, format): the
-# fields of the declared history row (mjroll.layout.HISTORY), written by mjroll.history.
-from mjroll.history import HISTORY_CHANNELS, HISTORY_NAMES  # noqa: E402
-from mjroll.layout import HISTORY  # noqa: E402
+# fields of the declared history row of the vehicle's wheels (mjroll.layout.history_layout),
+# written by mjroll.history.
+from mjroll.history import history_channels  # noqa: E402
+from mjroll.layout import HISTORY, WHEEL_CHANNELS, history_layout, history_wheels  # noqa: E402
 
-# Summary fields: (SI name, output key, factor dividing the SI value). Fields absent from a
-# run's summary are omitted; string/bool fields are written as they are.
-SUMMARY_FIELDS = (
-    ("outcome", "outcome", None),
-    ("reason", "reason", None),
-    ("scenario", "scenario", None),
-    ("procedure", "procedure", None),
-    ("gross_mass", "gross_weight_lb", units.LB),
-    ("weight", "weight_lbf", units.LBF),
-    ("distance", "distance_ft", units.FT),
-    ("final_ground_speed", "final_ground_speed_kt", units.KT),
-    ("tire_load_sum", "tire_load_sum_lbf", units.LBF),
-    ("load_sum_error", "load_sum_error_pct", 0.01),
-    ("tail_load_fraction", "tail_load_fraction_pct", 0.01),
-    ("tail_load_fraction_lever", "tail_load_fraction_lever_arm_pct", 0.01),
-    *((f"tire_load_{w}", f"tire_load_{w}_lbf", units.LBF) for w in WHEELS),
-    *((f"tire_deflection_{w}", f"tire_deflection_{w}_in", units.IN) for w in WHEELS),
-    *((f"strut_stroke_{w}", f"strut_stroke_{w}_in", units.IN) for w in WHEELS),
-    *((f"strut_stroke_fraction_{w}", f"strut_stroke_fraction_{w}_pct", 0.01) for w in WHEELS),
-    *((f"peak_tire_load_{w}", f"peak_tire_load_{w}_lbf", units.LBF) for w in WHEELS),
-    *((f"landing_peak_tire_load_{w}", f"landing_peak_tire_load_{w}_lbf", units.LBF)
-      for w in WHEELS),
-    ("settle_time", "settle_time_s", 1.0),
-    ("residual_speed", "residual_speed_ft_s", units.FT),
-    ("mean_tow_force", "mean_tow_force_lbf", units.LBF),
-    ("rolling_drag_predicted", "rolling_drag_predicted_lbf", units.LBF),
-    ("tow_drag_error", "tow_drag_error_pct", 0.01),
-    ("max_lateral_drift", "max_lateral_drift_ft", units.FT),
-    ("max_heading_deviation", "max_heading_deviation_deg", units.DEG),
-    # takeoffs: the procedure (what was asked, what was available)
-    ("warnings", "warnings", None),
-    ("liftoff_speed", "liftoff_speed_kt", units.KT),
-    ("toss", "toss_kt", units.KT),
-    ("v_min", "v_min_kt", units.KT),
-    ("v_y", "v_y_kt", units.KT),
-    ("cdp_height", "cdp_height_ft", units.FT),
-    ("end_height", "end_height_ft", units.FT),
-    ("ground_roll_torque", "ground_roll_torque_pct", 0.01),
-    ("takeoff_torque_commanded", "takeoff_torque_pct", 0.01),
-    ("oei_torque_commanded", "oei_torque_pct", 0.01),
-    ("takeoff_torque_available", "takeoff_torque_available_pct", 0.01),
-    ("oei_torque_available", "oei_torque_available_pct", 0.01),
-    ("engine_failure_at", "engine_failure_at", None),
-    ("decision", "decision", None),
-    ("recognition_time", "recognition_time_s", 1.0),
-    # takeoffs: the distances (a success only; mjroll.metrics)
-    ("liftoff_distance", "liftoff_distance_ft", units.FT),
-    ("cdp_distance", "cdp_distance_ft", units.FT),
-    ("cto_distance", "cto_distance_ft", units.FT),
-    ("takeoff_distance", "takeoff_distance_ft", units.FT),
-    ("rto_distance", "rto_distance_ft", units.FT),
-    ("time", "time_s", 1.0),
-    # a failed takeoff: how far it got
-    ("partial_liftoff_distance", "partial_liftoff_distance_ft", units.FT),
-    ("partial_cdp_distance", "partial_cdp_distance_ft", units.FT),
-    ("partial_cto_distance", "partial_cto_distance_ft", units.FT),
-    ("partial_takeoff_distance", "partial_takeoff_distance_ft", units.FT),
-    ("partial_rto_distance", "partial_rto_distance_ft", units.FT),
-    # a rejected takeoff
-    ("stop_time", "stop_time_s", 1.0),
-    ("recognition_to_stop_time", "recognition_to_stop_time_s", 1.0),
-    ("touchdown_distance", "touchdown_distance_ft", units.FT),
-    ("touchdown_sink_rate", "touchdown_sink_rate_ft_s", units.FT),
-    ("peak_deceleration", "peak_deceleration_g", units.G0),
-    ("max_height_after_recognition", "max_height_after_recognition_ft", units.FT),
-    # takeoffs: events and path
-    ("rotation_distance", "rotation_distance_ft", units.FT),
-    ("liftoff_time", "liftoff_time_s", 1.0),
-    ("liftoff_speed_reached", "liftoff_speed_reached_kt", units.KT),
-    ("cdp_time", "cdp_time_s", 1.0),
-    ("cdp_speed", "cdp_speed_kt", units.KT),
-    ("engine_failure_time", "engine_failure_time_s", 1.0),
-    ("engine_failure_distance", "engine_failure_distance_ft", units.FT),
-    ("engine_failure_height", "engine_failure_height_ft", units.FT),
-    ("engine_failure_airspeed", "engine_failure_airspeed_kt", units.KT),
-    ("recognition_height", "recognition_height_ft", units.FT),
-    ("recognition_airspeed", "recognition_airspeed_kt", units.KT),
-    ("failure_to_end_time", "failure_to_end_time_s", 1.0),
-    ("min_wheel_height", "min_wheel_height_ft", units.FT),
-    ("min_wheel_height_wheel", "min_wheel_height_wheel", None),
-    ("min_wheel_height_distance", "min_wheel_height_distance_ft", units.FT),
-    ("max_climb_rate", "max_climb_rate_fpm", units.FPM),
-    ("min_climb_rate", "min_climb_rate_fpm", units.FPM),
-    ("final_climb_rate", "final_climb_rate_fpm", units.FPM),
-    ("final_speed", "final_speed_kt", units.KT),
-    ("hold_min_height", "hold_min_height_ft", units.FT),
-    ("hold_min_speed", "hold_min_speed_kt", units.KT),
-    ("hold_climb_rate", "hold_climb_rate_fpm", units.FPM),
-    ("check_no_ground_contact", "check_no_ground_contact", None),
-    ("check_floor_ok", "check_floor_15ft", None),
-    ("check_toss_reached", "check_toss_reached", None),
-    ("check_cto_reached", "check_end_reached", None),
-    ("check_end_held", "check_end_held", None),
-    ("check_contingency_ok", "check_contingency_2p5min", None),
-    ("contingency_time_used", "contingency_time_used_s", 1.0),
-    ("over_torque_time", "over_torque_time_s", 1.0),
-    ("max_torque_shortfall", "max_torque_shortfall_pct", 0.01),
-    ("min_rotor_speed", "min_rotor_speed_pct", 0.01),
-    ("trim_torque", "trim_torque_pct", 0.01),
-    ("trim_pitch", "trim_pitch_deg", units.DEG),
-    ("trim_roll", "trim_roll_deg", units.DEG),
-    ("final_tas", "final_tas_kt", units.KT),
-    ("final_torque", "final_torque_pct", 0.01),
-    ("simulated_time", "simulated_time_s", 1.0),
-    ("wall_time", "wall_time_s", 1.0),
-    ("steps", "steps", None),
-    ("timestep", "timestep_s", 1.0),
-    ("early_stop", "early_stop", None),
-    ("forked_at", "forked_at_s", 1.0),
-    ("real_time_factor", "real_time_factor", None),
-)
+from mjroll.summary_fields import SUMMARY_FIELDS, summary_for_output  # noqa: E402,F401
+
 
 SETTLED_SPEED = 1e-3
 """[m/s] largest velocity of any degree of freedom for the aircraft to count as settled."""
@@ -166,8 +58,15 @@ SETTLED_SPEED = 1e-3
 
 TRAJECTORY_UNITS = {**{f.name: f.meta["unit"] for f in HISTORY.fields},
                     "phase": None, "qpos": "MuJoCo qpos (m, unit quaternion, rad)"}
-"""The SI unit of each column of :attr:`RunResult.trajectory` (from the declared history row,
-:data:`mjroll.layout.HISTORY`; ``"1"`` a fraction, None a label)."""
+"""The SI unit of each column of :attr:`RunResult.trajectory` every vehicle has (from the
+declared history row, :data:`mjroll.layout.HISTORY`; ``"1"`` a fraction, None a label);
+:func:`trajectory_units` adds the per-wheel ones."""
+
+
+def trajectory_units(wheels) -> dict:
+    """:data:`TRAJECTORY_UNITS` with the per-wheel channels of the wheels named ``wheels``."""
+    return {**TRAJECTORY_UNITS, **{f"{name}_{w}": unit for name, _, _, _, unit in WHEEL_CHANNELS
+                                   for w in wheels}}
 
 
 @dataclass(frozen=True)
@@ -185,11 +84,12 @@ class RunResult:
     summary : dict
         SI scalars, with the strings ``outcome`` and ``reason`` too.
     trajectory : dict of str -> ndarray
-        Equal-length arrays, one per entry of :data:`HISTORY_NAMES` (NaN where a channel
-        does not apply), plus ``phase`` (array of str) and ``qpos`` ((n, nq) MuJoCo positions).
+        Equal-length arrays, one per channel of the vehicle's history row
+        (:func:`mjroll.layout.history_layout`; NaN where a channel does not apply), plus
+        ``phase`` (array of str) and ``qpos`` ((n, nq) MuJoCo positions).
         Also reached as ``history``.
     units : dict of str -> str
-        The SI unit of each trajectory column (:data:`TRAJECTORY_UNITS`).
+        The SI unit of each trajectory column (:func:`trajectory_units`).
     """
 
     scenario: object
@@ -212,10 +112,11 @@ class Recorder:
     Its rows are written by the one writer of the history row (:mod:`mjroll.history`): the
     compiled loop calls it inside; :meth:`record` calls the same functions' Python bodies."""
 
-    def __init__(self, capacity: int, nq: int = 0):
+    def __init__(self, capacity: int, nq: int, wheels):
         from mjroll.types import PHASE_CODES
 
-        self.buffer = HISTORY.full(np.nan, capacity)
+        self.layout = history_layout(wheels)   # the row of these wheels
+        self.buffer = self.layout.full(np.nan, capacity)
         # phases by code (the compiled loop writes the takeoff phases' codes, PHASE_CODES)
         self.phase_code = np.zeros(capacity)
         self.phase_names = list(PHASE_CODES)
@@ -261,7 +162,7 @@ class Recorder:
         self.n += 1
 
     def arrays(self) -> dict:
-        out = {name: self.buffer[: self.n, i].copy() for i, name in enumerate(HISTORY_NAMES)}
+        out = {name: self.buffer[: self.n, i].copy() for i, name in enumerate(self.layout.names)}
         names = np.array(self.phase_names, dtype=str)
         out["phase"] = names[self.phase_code[: self.n].astype(np.int64)]
         out["qpos"] = self.qpos[: self.n].copy()  # (n, nq): MuJoCo qpos, for rendering
@@ -395,7 +296,8 @@ class Simulation:
         self.max_distance = scenario.stop.max_distance
         self.every = max(1, int(round(1.0 / (scenario.outputs.history_rate * dt))))
         self.n_steps = int(math.ceil(self.t_max / dt - 1e-9))
-        self.recorder = Recorder(self.n_steps // self.every + 2, vehicle.model.nq)
+        self.recorder = Recorder(self.n_steps // self.every + 2, vehicle.model.nq,
+                                 vehicle.wheel_names)
         self.t0 = vehicle.time
         self.x0 = float(vehicle.data.qpos[0])
         self.recorder.record(vehicle, 0.0, procedure.phase, 0.0, flight)
@@ -526,7 +428,8 @@ class Simulation:
         if self.forked_at is not None:
             summary["forked_at"] = self.forked_at
         return RunResult(scenario=self.scenario, outcome=outcome, reason=reason,
-                         summary=summary, trajectory=history)
+                         summary=summary, trajectory=history,
+                         units=trajectory_units(self.vehicle.wheel_names))
 
     # ------------------------------------------------------------------ forks
     def snapshot(self) -> Snapshot:
@@ -643,15 +546,17 @@ def _ground_summary(vehicle: Vehicle, history: dict, peak: np.ndarray) -> dict:
     out["final_ground_speed"] = float(math.hypot(d.qvel[0], d.qvel[1]))
     out["tire_load_sum"] = float(loads.sum())
     out["load_sum_error"] = float(loads.sum() / weight - 1.0)
-    if loads.sum() > 0:
-        out["tail_load_fraction"] = float(loads[2] / loads.sum())
-    # Lever-arm split from the whole-aircraft CG and the wheel contact points (x only).
+    main = vehicle.main_wheels
+    if loads.sum() > 0:   # the share of the wheels that are not main (tail or nose)
+        out["tail_load_fraction"] = float(loads[~main].sum() / loads.sum())
+    # Lever-arm split from the whole-aircraft CG and the wheel contact points (x only; the
+    # mean x of the main wheels and of the others).
     cg = vehicle.system_cg_world()
     wheels = vehicle.wheel_centres_world()
-    x_main = 0.5 * (wheels[0, 0] + wheels[1, 0])
-    x_tail = wheels[2, 0]
+    x_main = np.mean(wheels[main, 0])
+    x_tail = np.mean(wheels[~main, 0])
     out["tail_load_fraction_lever"] = float((x_main - cg[0]) / (x_main - x_tail))
-    for k, w in enumerate(WHEELS):
+    for k, w in enumerate(vehicle.wheel_names):
         out[f"tire_load_{w}"] = float(loads[k])
         out[f"tire_deflection_{w}"] = float(max(0.0, -heights[k]))
         out[f"strut_stroke_{w}"] = float(strokes[k])
@@ -679,33 +584,6 @@ def _ground_summary(vehicle: Vehicle, history: dict, peak: np.ndarray) -> dict:
 
 
 # --------------------------------------------------------------------------- writers
-def summary_for_output(summary: dict) -> dict:
-    """Convert an SI summary to the suffixed, JSON-ready dict written by the CLI."""
-    out = {}
-    for si_name, key, factor in SUMMARY_FIELDS:
-        if si_name not in summary:
-            continue
-        value = summary[si_name]
-        if isinstance(value, (list, tuple)):
-            out[key] = [_json_scalar(v) for v in value]
-        elif value is None or isinstance(value, (str, bool)) or factor is None:
-            out[key] = _json_scalar(value)
-        else:
-            out[key] = _json_scalar(float(value) / factor)
-    return out
-
-
-def _json_scalar(value):
-    if isinstance(value, (np.floating, float)):
-        value = float(value)
-        return value if math.isfinite(value) else None
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, np.bool_):
-        return bool(value)
-    return value
-
-
 def write_outputs(result: RunResult, out_dir, *,
                   provenance: dict | None = None) -> tuple[Path, Path]:
     """Write ``summary.json`` and ``history.csv`` (suffixed units) into ``out_dir``.
@@ -734,6 +612,11 @@ def write_outputs(result: RunResult, out_dir, *,
 
     out = outputs.prepare_dir(out_dir)
     summary = summary_for_output(result.summary)
+    if result.scenario is not None:   # the vehicle's wheels and roles, for readers of the files
+        from mjroll.vehicles import vehicle_spec
+
+        summary["wheels"] = {w.name: w.role
+                             for w in vehicle_spec(result.scenario.vehicle.model).wheels}
     summary["provenance"] = (provenance if provenance is not None
                              else outputs.provenance(result.scenario))
     summary_path = outputs.atomic_write_text(
@@ -743,11 +626,12 @@ def write_outputs(result: RunResult, out_dir, *,
     n = len(h["time"])
     with outputs.atomic_open(history_path, "w", newline="") as fh:
         writer = csv.writer(fh)
-        writer.writerow([c[1] for c in HISTORY_CHANNELS] + ["phase"])
+        channels = history_channels(history_wheels(h))
+        writer.writerow([c[1] for c in channels] + ["phase"])
         # column by column on Python floats (indexing numpy arrays element by element cost
         # ~0.3 s for a 4000-row history)
         cols = []
-        for name, _, factor, fmt in HISTORY_CHANNELS:
+        for name, _, factor, fmt in channels:
             f = fmt.format
             cols.append(["" if not math.isfinite(v) else f(v)
                          for v in (np.asarray(h[name][:n]) / factor).tolist()])

@@ -167,7 +167,8 @@ class Trimmer:
         st[ST_P] = st[ST_Q] = st[ST_R] = 0.0
         st[ST_R20], st[ST_R21], st[ST_R22] = rot[2]
         # CG height such that the lowest undeformed tyre is wheel_height above the runway
-        low = min(float(rot[2] @ self.wheels_body[k]) - self.tire_radii[k] for k in range(3))
+        low = min(float(rot[2] @ self.wheels_body[k]) - self.tire_radii[k]
+                  for k in range(len(self.tire_radii)))
         st[ST_Z] = wheel_height - low
         return rot
 
@@ -314,17 +315,19 @@ _CODE_HASH = []
 
 
 def _code_hash() -> str:
-    """Hash of the modules a derived speed depends on (a code change invalidates the cache)."""
+    """Hash of the package's code (every module of mjroll and of its pilots): a derived
+    speed depends on the force models, the gear, the vehicle, the layouts they index with and
+    the trim, and a list of those files went stale with each split; hashing them all costs a
+    recomputation (about 1 s) after an unrelated edit, never a stale speed."""
     if not _CODE_HASH:
         import hashlib
         from pathlib import Path
 
         h = hashlib.sha256()
         here = Path(__file__).resolve().parent
-        for name in ("trim", "forces", "rotor", "rotor_algebra", "rotor_params", "aero",
-                     "surfaces", "airframe_params", "aircraft_data", "engine",
-                     "atmosphere", "vehicle", "gear", "frames", "layout"):
-            h.update((here / f"{name}.py").read_bytes())
+        for path in sorted([*here.rglob("*.py"), *(here / "controllers").glob("*.py")]):
+            h.update(path.relative_to(here).as_posix().encode())
+            h.update(path.read_bytes())
         _CODE_HASH.append(h.hexdigest())
     return _CODE_HASH[0]
 
@@ -338,7 +341,7 @@ def cached_derived_speeds(vehicle, data, gross_mass, pressure_altitude, temperat
     they depend on: the force-model data, the vehicle's MJCF and gear data, the weight,
     pressure altitude and temperature, and the source of the modules that compute them. It
     lives in this process and, as one small JSON file per key, in the cache folder of
-    :func:`mjroll.vehicle._cache_dir` (``MJROLL_CACHE_DIR``; ``MJROLL_NO_CACHE=1`` turns
+    :func:`mjroll.physics_model._cache_dir` (``MJROLL_CACHE_DIR``; ``MJROLL_NO_CACHE=1`` turns
     both off). A failed trim is not cached (it raises each time). A cache file that is not
     exactly these keys with finite numbers is ignored and rewritten.
     """
@@ -346,7 +349,7 @@ def cached_derived_speeds(vehicle, data, gross_mass, pressure_altitude, temperat
     import json
     import os
 
-    from mjroll.vehicle import _cache_dir
+    from mjroll.physics_model import _cache_dir
 
     off = bool(os.environ.get("MJROLL_NO_CACHE"))
     h = hashlib.sha256()

@@ -19,67 +19,38 @@ Wrenches: :meth:`apply_at_site` accumulates body-frame force and moment at a fus
 fuselage body origin, i.e. the CG), then clears the accumulator. The forces are held over the
 four RK4 stages (zero-order hold at the simulation step).
 
-Gear: each step, before ``mj_step``, one compiled kernel (:func:`pre_step`) turns the gear
-laws of :mod:`mjroll.gear` into MuJoCo parameters, from ``qpos``/``qvel`` directly:
+Gear: each step, before ``mj_step``, the compiled kernel :func:`mjroll.gear_kernel.pre_step`
+applies the struts, brakes and rolling resistance (the laws and why they are applied this
+way: :mod:`mjroll.gear_kernel`); :func:`mjroll.gear_kernel.post_step` checks the step. The
+physics model (the scene without visual geoms, cached) is :mod:`mjroll.physics_model`'s.
 
-* Shock struts act on the trailing-arm hinges. From the arm angle theta the kernel computes
-  the strut length L(theta) between its two sites and its derivatives (exact, closed form),
-  the stroke ``s = L_extended - L`` and rate ``s_dot = -L' theta_dot``. The polytropic gas
-  spring enters as the hinge's tangent stiffness at the current angle (``jnt_stiffness =
-  K L'^2 - F L''`` with ``qpos_spring`` such that the torque is ``F L'`` here), so MuJoCo
-  evaluates it at every RK4 stage to first order in the step; the quadratic orifice as the
-  hinge's ``dof_dampingpoly[0] = c |L'|^3`` (compression or rebound coefficient by the sign
-  of ``s_dot``), which MuJoCo's Euler and implicitfast integrators treat implicitly; the seal
-  friction as the hinge's friction loss ``F_seal |L'|``; past the orifice's relief force the
-  orifice becomes the linear damper through that force (its secant). The strut tendons only
-  carry the stroke limits (their length range). Why this and not an actuator force held
-  over the step (benchmarks/strut_mechanism.py, 10-ft/s drop against a 0.125-ms run): at
-  4 ms the hinge law is within 0.5 % (RK4) and 3.3 % (Euler) of the peak loads and strokes,
-  the held force 2 % and 3 %; at 8 ms Euler with the hinge law stays within 3 %, the held
-  force is 60-150 % off.
-* Brakes: the braking force at each main tyre's contact point, along the wheel heading,
-  applied to the trailing arm (which carries the brake), is the elasto-plastic law of
-  :func:`mjroll.gear.brake_force` capped at ``min(b T_max, eta mu N rho) / rho``, with the
-  pilot's command ``b`` from :attr:`Vehicle.brake_command`, the tyre load ``N`` of the
-  previous step (touch sensors) and the anti-skid efficiency ``eta``. It holds a stopped
-  aircraft without creep and ends a stop at rest. It is not a torque on the wheel through
-  MuJoCo's tyre friction, because that friction (soft below the cone: a damper of the tyre
-  damping, 1800 N s/m) cannot carry a brake torque (measured with the brakes as axle
-  friction loss: with the wheels locked the aircraft crept at 0.8 m/s under a 5-kN push,
-  and a stop from 20 m/s had not ended after 15 s). Making that friction hard (the scene's
-  impratio 1000) made the brakes work but also the tyres' side grip rigid, which moved the
-  paper's takeoff outside its tolerances (lateral drift 7.4 ft, continued-takeoff distance
-  +11 %). The wheels keep rolling; the braking and side forces are limited separately.
-* Rolling resistance is a torque on each wheel axle opposing its spin,
-  ``mu_roll * N * rho * tanh(omega rho / v_eps)``. rho is the lever arm from the axle to
-  MuJoCo's contact point (the middle of the penetration: rho = (h + r)/2 with h the axle
-  height), so the retarding force at the ground is exactly mu_roll * N. (Using the unloaded
-  radius r instead made the drag 14 % too large: measured.)
-* Tyre sliding friction (and the anti-skid limit) use the runway friction coefficient
-  (``Vehicle(runway_friction=...)``, default the dry value of the gear data file).
+Wheels: the vehicle's ``wheels`` list (its manifest, :class:`mjroll.vehicles.WheelSpec`) sets
+the gear: every per-wheel array (tyre loads, wheel heights, strut strokes, the kernels'
+index and geometry rows) has one entry per wheel in list order (:attr:`Vehicle.wheel_names`),
+each wheel's MuJoCo names come from its name (:data:`mjroll.mjcf_contract.WHEEL_NAMES`), its
+strut parameters from the gear data's ``strut_<type>`` section, its tyre constants from the
+MJCF's ``tire_stiffness_<type>``/``tire_damping_<type>``, and :attr:`Vehicle.brake_command`
+has one entry per braked wheel.
 """
 
 from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
-from typing import NamedTuple
 from pathlib import Path
 
 import mujoco
 import numpy as np
 
 from mjroll import gear as gear_laws
-from mjroll.gear import (brake_force, brake_torque, orifice_coefficient, strut_gas_force,
-                          strut_gas_stiffness)
-from mjroll._jit import njit, py_func
-from mjroll.frames import euler_from_quat, quat_to_matrix, rotation_entries
+from mjroll.gear import strut_gas_force
+from mjroll._jit import py_func
+from mjroll.frames import euler_from_quat, quat_to_matrix
+from mjroll.gear_kernel import (GearGeometry, VehicleKernels, _gear_update, post_step,
+                                pre_step, strut_kinematics, strut_stroke, wheel_height)
 from mjroll.layout import GEAR_GEOMETRY, GEAR_INDEX, GEAR_PARAMS, STRUT_PARAMS
-from mjroll.layout import WHEELS as LAYOUT_WHEELS
+from mjroll.physics_model import model_key, physics_model
 
-WHEELS = LAYOUT_WHEELS
-"""Wheel names, in the order of every per-wheel array returned by :class:`Vehicle`."""
 
 FUSELAGE_SITES = (
     "cg",
@@ -129,359 +100,16 @@ class SimulationError(RuntimeError):
         self.time = time
 
 
-def assets_dir() -> Path:
-    """Folder holding the MJCF and vehicle data: bundled in the wheel, or the source tree."""
-    here = Path(__file__).resolve().parent
-    for candidate in (here / "_assets", here.parent / "assets"):
-        if (candidate / "runway_scene.xml").is_file():
-            return candidate
-    raise FileNotFoundError(
-        f"mjroll assets not found: looked in {here / '_assets'} and {here.parent / 'assets'}"
-    )
-
-
-def _included_files(path: Path, seen=None) -> list[Path]:
-    """The MJCF file and every file it includes (recursively), for the model cache key."""
-    import re
-
-    seen = [] if seen is None else seen
-    path = path.resolve()
-    if path in seen:
-        return seen
-    seen.append(path)
-    text = path.read_text(encoding="utf-8")
-    for inc in re.findall(r"<include\s+file=\"([^\"]+)\"", text):
-        _included_files(path.parent / inc, seen)
-    return seen
-
-
-def _cache_dir() -> Path | None:
-    """Where compiled physics models are kept: ``$MJROLL_CACHE_DIR``, else
-    ``~/.cache/mjroll`` (None if neither can be created)."""
-    base = os.environ.get("MJROLL_CACHE_DIR")
-    root = Path(base) if base else Path.home() / ".cache" / "mjroll"
-    try:
-        root.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        return None
-    return root
-
-
-_MODEL_KEYS: dict = {}
-
-
-def model_key(path) -> str:
-    """The content hash of an MJCF scene and its includes (what :func:`physics_model` caches
-    it under)."""
-    import hashlib
-
-    path = Path(path)
-    k = _MODEL_KEYS.get(str(path.resolve()))
-    if k is None:
-        h = hashlib.sha256(mujoco.__version__.encode())
-        for f in _included_files(path):
-            h.update(str(f.name).encode())
-            h.update(f.read_bytes())
-        k = _MODEL_KEYS[str(path.resolve())] = h.hexdigest()[:24]
-    return k
-
-
-def physics_model(path) -> mujoco.MjModel:
-    """The MJCF scene without its visual-only geoms (``contype = conaffinity = 0``).
-
-    Visual geoms carry no mass (``density = 0``) and collide with nothing, but MuJoCo still
-    places them every step: 232 of the scene's 238 geoms are visual (runway markings, the
-    aircraft's shape), and dropping them makes ``mj_step`` about 1.2x faster with identical
-    results (bodies, joints, sites, sensors and inertias are unchanged). Rendering uses the
-    full scene (:class:`Vehicle` with ``visual=True``).
-
-    Deleting geoms through ``MjSpec`` costs ~0.2 s, so the compiled model is cached as a
-    MuJoCo binary (``.mjb``) keyed by the content of the scene and its includes and by the
-    MuJoCo version (:func:`_cache_dir`); a cache that cannot be written is skipped.
-    """
-    import hashlib
-
-    path = Path(path)
-    h = hashlib.sha256(mujoco.__version__.encode())
-    for f in _included_files(path):
-        h.update(str(f.name).encode())
-        h.update(f.read_bytes())
-    key = h.hexdigest()[:24]
-    _MODEL_KEYS[str(path.resolve())] = key
-    cache = None if os.environ.get("MJROLL_NO_CACHE") else _cache_dir()
-    target = cache / f"physics-{path.stem}-{key}.mjb" if cache is not None else None
-    if target is not None and target.is_file():
-        try:
-            return mujoco.MjModel.from_binary_path(os.fspath(target))
-        except Exception:  # a damaged cache file: rebuild it below
-            pass
-    spec = mujoco.MjSpec.from_file(os.fspath(path))
-    for g in [g for g in spec.geoms if g.contype == 0 and g.conaffinity == 0]:
-        spec.delete(g)
-    model = spec.compile()
-    if target is not None:
-        tmp = target.with_suffix(f".{os.getpid()}.tmp")
-        try:
-            mujoco.mj_saveModel(model, os.fspath(tmp), None)
-            os.replace(tmp, target)
-        except OSError:
-            try:
-                tmp.unlink()
-            except OSError:
-                pass
-    return model
-
-
-@dataclass(frozen=True)
-class GearGeometry:
-    """Stated gear data (SI): tyres from the MJCF ``<custom>`` block, strut lengths from the
-    strut tendons' range, friction from the gear data file."""
-
-    tire_radius: np.ndarray  # [m] per wheel
-    tire_stiffness: np.ndarray  # [N/m] per wheel
-    tire_damping: np.ndarray  # [N s/m] per wheel
-    strut_extended_length: np.ndarray  # [m] per strut (tendon range upper limit)
-    strut_full_stroke: np.ndarray  # [m] per strut (tendon range)
-    rolling_friction: float  # [-]
-    unsprung_mass: float  # [kg]
-
-
-# Packed buffers of the gear kernel (one array each, so a step passes few arguments), declared
-# in mjroll.layout: per-strut parameter rows (strut_params[k, _SP_*], STRUT_PARAMS); index rows
-# (index[_IX_*, k], k over WHEELS: MuJoCo addresses of the gear, GEAR_INDEX); geometry rows
-# (geometry[_GE_*, k, xyz] [m]: strut top relative to the arm hinge (hinge parent frame),
-# strut bottom (arm frame), arm hinge in the fuselage frame, arm centre of mass (arm frame),
-# wheel centre (arm frame), GEAR_GEOMETRY); scalar parameters (params[_PA_*], GEAR_PARAMS;
-# the runway friction is written by set_runway_friction).
+# The packed gear arrays' offsets (mjroll.layout), for building them.
 globals().update(STRUT_PARAMS.constants())
 globals().update(GEAR_INDEX.constants())
 globals().update(GEAR_GEOMETRY.constants())
 globals().update(GEAR_PARAMS.constants())
 
 
-@njit(cache=True)
-def strut_kinematics(theta, top, bottom):
-    """Strut length L [m] between a fixed point ``top`` and a point ``bottom`` on an arm
-    hinged about y at the origin, and dL/dtheta [m/rad], d2L/dtheta2 [m/rad^2], at the arm
-    angle ``theta`` [rad]. ``top`` is in the hinge's parent frame relative to the hinge,
-    ``bottom`` in the arm's frame (MuJoCo hinge: R_y(theta))."""
-    c = math.cos(theta)
-    s = math.sin(theta)
-    bx, by, bz = bottom[0], bottom[1], bottom[2]
-    rbx = c * bx + s * bz
-    rbz = -s * bx + c * bz
-    dx = top[0] - rbx
-    dy = top[1] - by
-    dz = top[2] - rbz
-    length = math.sqrt(dx * dx + dy * dy + dz * dz)
-    drx = -s * bx + c * bz
-    drz = -c * bx - s * bz
-    d1 = -(dx * drx + dz * drz) / length
-    d2 = (drx * drx + drz * drz + dx * rbx + dz * rbz - d1 * d1) / length
-    return length, d1, d2
-
-
-@njit(cache=True)
-def strut_stroke(theta, top, bottom, extended):
-    """Strut compression from full extension [m] (0 = topped out) at the arm angle ``theta``
-    [rad]: the extended length ``extended`` [m] less :func:`strut_kinematics`' length."""
-    return extended - strut_kinematics(theta, top, bottom)[0]
-
-
-@njit(cache=True)
-def wheel_height(site_xpos, site, radius):
-    """Height above the runway (z = 0) of the lowest point of an undeformed tyre [m] (< 0:
-    the tyre is deflected by that much): the wheel centre's height (MuJoCo site ``site`` in
-    ``site_xpos``) less the tyre radius ``radius`` [m]. The one wheel-height formula of mjroll
-    (the pilot's view, the history, the summaries)."""
-    return site_xpos[site, 2] - radius
-
-
-@njit(cache=True)
-def _gear_update(qpos, qvel, rq, rv, sensordata, site_xpos, qfrc, xfrc, jnt_stiffness,
-                 qpos_spring, dof_damping, dof_dampingpoly, dof_frictionloss, index, geometry,
-                 strut_params, wheel_radius, params, brake_command, brake_deflection):
-    """Struts, brakes and rolling resistance for the next step (see the module docstring);
-    scalar code, no allocation. Writes MuJoCo model parameters of the arm hinges, the
-    wheels' ``qfrc_applied`` and the main arms' ``xfrc_applied``."""
-    for k in range(strut_params.shape[0]):
-        qa = index[_IX_ARM_QPOS, k]
-        da = index[_IX_ARM_DOF, k]
-        theta = qpos[qa]
-        length, d1, d2 = strut_kinematics(theta, geometry[_GE_TOP, k], geometry[_GE_BOTTOM, k])
-        stroke_rate = -d1 * qvel[da]
-        p = strut_params[k]
-        # Past the bottom stop (the tendon's range limit carries the load there) the gas
-        # cannot compress further: the law stays at its full-stroke value, away from its
-        # singularity at zero gas volume.
-        stroke = min(p[_SP_EXTENDED] - length, p[_SP_STROKE])
-        force = strut_gas_force(stroke, p[_SP_AREA], p[_SP_VOLUME], p[_SP_PRELOAD],
-                                p[_SP_EXPONENT], params[_PA_AMBIENT])
-        stiffness = strut_gas_stiffness(stroke, p[_SP_AREA], p[_SP_VOLUME], p[_SP_PRELOAD],
-                                        p[_SP_EXPONENT])
-        # Hinge torque F L' and its tangent: tau(theta') ~ tau0 - k (theta' - theta).
-        k_theta = stiffness * d1 * d1 - force * d2
-        jnt_stiffness[index[_IX_ARM_JNT, k]] = k_theta
-        qpos_spring[qa] = theta + force * d1 / k_theta
-        c = orifice_coefficient(stroke_rate, p[_SP_COMPRESSION], p[_SP_REBOUND])
-        lever = abs(d1)
-        if c * stroke_rate * stroke_rate > p[_SP_RELIEF]:
-            # Relief open: the orifice force is F_relief; as a linear damper through the
-            # current rate (its secant), so it stays implicit and bounded.
-            dof_dampingpoly[da, 0] = 0.0
-            dof_damping[da] = p[_SP_BEARING] + p[_SP_RELIEF] / abs(stroke_rate) * d1 * d1
-        else:
-            dof_dampingpoly[da, 0] = c * lever * lever * lever
-            dof_damping[da] = p[_SP_BEARING]
-        dof_frictionloss[da] = p[_SP_SEAL] * lever
-    for k in range(wheel_radius.shape[0]):
-        dof = index[_IX_WHEEL_DOF, k]
-        load = sensordata[index[_IX_TOUCH, k]]
-        radius = wheel_radius[k]
-        rho = 0.5 * (site_xpos[index[_IX_WHEEL_SITE, k], 2] + radius)
-        if rho > radius:
-            rho = radius
-        if load <= 0.0:
-            qfrc[dof] = 0.0
-        else:
-            qfrc[dof] = -params[_PA_ROLLING] * load * rho * math.tanh(qvel[dof] * rho / params[_PA_EPS])
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(qpos, rq + 3)
-    norm = math.sqrt(r00 * r00 + r10 * r10)
-    hx = r00 / norm
-    hy = r10 / norm
-    wx, wy, wz = qvel[rv + 3], qvel[rv + 4], qvel[rv + 5]
-    for k in range(brake_command.shape[0]):
-        # Wheel centre, and wheel centre relative to the arm's centre of mass, in the
-        # fuselage frame, from the arm angle.
-        theta = qpos[index[_IX_ARM_QPOS, k]]
-        ct = math.cos(theta)
-        st = math.sin(theta)
-        w = geometry[_GE_WHEEL, k]
-        a = geometry[_GE_ARM_COM, k]
-        pivot = geometry[_GE_PIVOT, k]
-        px = pivot[0] + ct * w[0] + st * w[2]
-        py = pivot[1] + w[1]
-        pz = pivot[2] - st * w[0] + ct * w[2]
-        ex = ct * (w[0] - a[0]) + st * (w[2] - a[2])
-        ey = w[1] - a[1]
-        ez = -st * (w[0] - a[0]) + ct * (w[2] - a[2])
-        # Contact point speed along the heading: v_cg + R (omega_body x r).
-        ox = wy * pz - wz * py
-        oy = wz * px - wx * pz
-        oz = wx * py - wy * px
-        vx = qvel[rv] + r00 * ox + r01 * oy + r02 * oz
-        vy = qvel[rv + 1] + r10 * ox + r11 * oy + r12 * oz
-        speed = vx * hx + vy * hy
-        radius = wheel_radius[k]
-        height = qpos[rq + 2] + r20 * px + r21 * py + r22 * pz
-        rho = 0.5 * (height + radius)
-        if rho > radius:
-            rho = radius
-        if rho < 0.1 * radius:
-            rho = 0.1 * radius
-        capacity = brake_torque(brake_command[k], params[_PA_BRAKE_TORQUE],
-                                params[_PA_RUNWAY_MU], params[_PA_ANTISKID],
-                                sensordata[index[_IX_TOUCH, k]], rho) / rho
-        force, brake_deflection[k] = brake_force(brake_deflection[k], speed, params[_PA_DT],
-                                                 capacity, params[_PA_FORE_AFT_K],
-                                                 params[_PA_FORE_AFT_C])
-        fx = force * hx
-        fy = force * hy
-        # Lever from the arm's centre of mass to the contact point (world frame).
-        dx = r00 * ex + r01 * ey + r02 * ez
-        dy = r10 * ex + r11 * ey + r12 * ez
-        dz = r20 * ex + r21 * ey + r22 * ez - rho
-        row = xfrc[index[_IX_ARM_BODY, k]]
-        row[0] = fx
-        row[1] = fy
-        row[2] = 0.0
-        row[3] = -dz * fy
-        row[4] = dz * fx
-        row[5] = dx * fy - dy * fx
-
-
-@njit(cache=True)
-def pre_step(qpos, rq, force_acc, moment_acc, xfrc_fuselage, qvel, rv, sensordata, site_xpos,
-              qfrc, xfrc, jnt_stiffness, qpos_spring, dof_damping, dof_dampingpoly,
-              dof_frictionloss, index, geometry, strut_params, wheel_radius, params,
-              brake_command, brake_deflection):
-    """Flush the body-frame wrench to ``xfrc_fuselage`` (world, R(q) from qpos) and set the
-    gear (:func:`_gear_update`) for the next step; scalar code, no allocation."""
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(qpos, rq + 3)
-    fx, fy, fz = force_acc[0], force_acc[1], force_acc[2]
-    mx, my, mz = moment_acc[0], moment_acc[1], moment_acc[2]
-    xfrc_fuselage[0] = r00 * fx + r01 * fy + r02 * fz
-    xfrc_fuselage[1] = r10 * fx + r11 * fy + r12 * fz
-    xfrc_fuselage[2] = r20 * fx + r21 * fy + r22 * fz
-    xfrc_fuselage[3] = r00 * mx + r01 * my + r02 * mz
-    xfrc_fuselage[4] = r10 * mx + r11 * my + r12 * mz
-    xfrc_fuselage[5] = r20 * mx + r21 * my + r22 * mz
-    for i in range(3):
-        force_acc[i] = 0.0
-        moment_acc[i] = 0.0
-    _gear_update(qpos, qvel, rq, rv, sensordata, site_xpos, qfrc, xfrc, jnt_stiffness,
-                 qpos_spring, dof_damping, dof_dampingpoly, dof_frictionloss, index, geometry,
-                 strut_params, wheel_radius, params, brake_command, brake_deflection)
-
-
-@njit(cache=True)
-def post_step(warning_number, total, qpos, rq, qvel, rv, sensordata, index, geometry,
-               strut_params, peak, peak_stroke):
-    """(code, new warning total): code 0 fine, 1 a new MuJoCo warning, 2 non-finite state.
-    Also raises ``peak`` to the tyre loads and ``peak_stroke`` to the strut strokes of this
-    step."""
-    for k in range(peak.shape[0]):
-        load = sensordata[index[_IX_TOUCH, k]]
-        if load > peak[k]:
-            peak[k] = load
-    for k in range(strut_params.shape[0]):
-        stroke = strut_stroke(qpos[index[_IX_ARM_QPOS, k]], geometry[_GE_TOP, k],
-                              geometry[_GE_BOTTOM, k], strut_params[k, _SP_EXTENDED])
-        if stroke > peak_stroke[k]:
-            peak_stroke[k] = stroke
-    t = 0
-    for i in range(warning_number.shape[0]):
-        t += warning_number[i]
-    if t != total:
-        return 1, t
-    z = qpos[rq + 2]
-    vx = qvel[rv]
-    if not (math.isfinite(z) and math.isfinite(vx) and abs(z) < 1e5 and abs(vx) < 1e4):
-        return 2, t
-    return 0, t
-
-
-class VehicleKernels(NamedTuple):
-    """What the compiled loop (:mod:`mjroll.loop`) needs of a :class:`Vehicle`, by name:
-    the argument tuples of :func:`pre_step` and :func:`post_step` (after the warning counters),
-    MuJoCo's warning counters, the addresses and geometry of the wheels, tyres and struts, the
-    airframe's crash capsules, and the arrays a step carries to the next (brakes, peaks,
-    accumulated wrench)."""
-
-    pre_args: tuple
-    post_args: tuple
-    warning_view: np.ndarray
-    root_qpos: int
-    root_dof: int
-    wheel_sites: np.ndarray
-    wheel_radii: np.ndarray
-    touch_adr: np.ndarray
-    arm_qpos: np.ndarray
-    strut_top: np.ndarray
-    strut_bottom: np.ndarray
-    strut_extended: np.ndarray
-    crash_geoms: np.ndarray     # sorted geom ids of the belly and tail boom capsules
-    boom_geom: int
-    brake_command: np.ndarray
-    brake_deflection: np.ndarray
-    peak_tire_loads: np.ndarray
-    peak_strut_strokes: np.ndarray
-    force_body: np.ndarray
-    moment_body: np.ndarray
-
-
 class Vehicle:
-    """AH-64A on the runway: MuJoCo model and data with named access.
+    """A vehicle on the runway (the AH-64A by default): MuJoCo model and data with named
+    access, the gear over the N wheels of the vehicle's ``wheels`` list.
 
     Parameters
     ----------
@@ -512,9 +140,12 @@ class Vehicle:
     Attributes
     ----------
     brake_command : numpy.ndarray
-        (2,) brake commands of the left and right main wheels [-], 0 (off) to 1 (full
-        torque); the caller writes it, every step reads it (values outside [0, 1] are
-        clipped).
+        Brake commands of the braked wheels (those the ``wheels`` list marks ``braked``, in
+        list order; the AH-64A's two main wheels) [-], 0 (off) to 1 (full torque); the
+        caller writes it, every step reads it (values outside [0, 1] are clipped).
+    wheels : tuple of mjroll.vehicles.WheelSpec
+        The vehicle's wheels (its manifest's list): every per-wheel array is in this order
+        (:attr:`wheel_names`).
     gear_data : mjroll.gear.GearData
         The gear parameters in use, with their provenance.
     spec : mjroll.vehicles.VehicleSpec
@@ -555,17 +186,21 @@ class Vehicle:
         self.site_pos_body = {name: m.site_pos[i].copy() for name, i in self.site_id.items()}
         self.site_quat_body = {name: m.site_quat[i].copy() for name, i in self.site_id.items()}
 
-        self._wheel_site = np.array([m.site(f"wheel_{w}").id for w in WHEELS])
-        self._tire_geom = np.array([m.geom(f"tire_{w}").id for w in WHEELS])
-        wheel_joints = ("main_wheel_left", "main_wheel_right", "tail_wheel")
-        arm_joints = ("main_arm_left", "main_arm_right", "tail_arm")
-        self._wheel_dof = np.array([m.jnt_dofadr[m.joint(j).id] for j in wheel_joints])
-        self._arm_jnt = np.array([m.joint(j).id for j in arm_joints])
+        # The wheels of the vehicle's list, each one's MuJoCo names from its name by the rule
+        # of mjroll.mjcf_contract.WHEEL_NAMES; every per-wheel array is in this order.
+        self.wheels = self.spec.wheels
+        gear_laws.check_wheels(self.gear_data, self.spec)
+        names = self.wheel_names
+        n = len(names)
+        self._wheel_site = np.array([m.site(f"wheel_{w}").id for w in names])
+        self._tire_geom = np.array([m.geom(f"tire_{w}").id for w in names])
+        self._wheel_dof = np.array([m.jnt_dofadr[m.joint(f"wheel_{w}").id] for w in names])
+        self._arm_jnt = np.array([m.joint(f"arm_{w}").id for w in names])
         self._arm_qpos = np.array([m.jnt_qposadr[j] for j in self._arm_jnt])
         self._arm_dof = np.array([m.jnt_dofadr[j] for j in self._arm_jnt])
-        self._strut = np.array([m.tendon(f"strut_{w}").id for w in WHEELS])
+        self._strut = np.array([m.tendon(f"strut_{w}").id for w in names])
         self._touch_adr = np.array(
-            [m.sensor_adr[m.sensor(f"tire_load_{w}").id] for w in WHEELS]
+            [m.sensor_adr[m.sensor(f"tire_load_{w}").id] for w in names]
         )
         self._crash_geoms = frozenset(m.geom(g).id for g in ("belly", "boom"))
         self._boom_geom = m.geom("boom").id
@@ -577,12 +212,8 @@ class Vehicle:
         strut_range = np.array([m.tendon_range[t] for t in self._strut])
         self.gear = GearGeometry(
             tire_radius=np.array([m.geom_size[g][0] for g in self._tire_geom]),
-            tire_stiffness=np.array(
-                [numeric("tire_stiffness_main")] * 2 + [numeric("tire_stiffness_tail")]
-            ),
-            tire_damping=np.array(
-                [numeric("tire_damping_main")] * 2 + [numeric("tire_damping_tail")]
-            ),
+            tire_stiffness=np.array([numeric(f"tire_stiffness_{t}") for t in self._tire_types]),
+            tire_damping=np.array([numeric(f"tire_damping_{t}") for t in self._tire_types]),
             strut_extended_length=strut_range[:, 1].copy(),
             strut_full_stroke=strut_range[:, 1] - strut_range[:, 0],
             rolling_friction=self.gear_data.runway.rolling_friction,
@@ -590,9 +221,8 @@ class Vehicle:
         )
         self._wheel_radius = self.gear.tire_radius.copy()
         arm_body = np.array([m.jnt_bodyid[j] for j in self._arm_jnt])
-        wheel_body = np.array([m.body(f"main_wheel_{w}").id for w in ("left", "right")]
-                              + [m.body("tail_wheel").id])
-        self._index = np.zeros((_IX_SIZE, 3), dtype=np.int64)
+        wheel_body = np.array([m.body(f"wheel_{w}").id for w in names])
+        self._index = np.zeros((_IX_SIZE, n), dtype=np.int64)
         self._index[_IX_ARM_QPOS] = self._arm_qpos
         self._index[_IX_ARM_DOF] = self._arm_dof
         self._index[_IX_ARM_JNT] = self._arm_jnt
@@ -600,15 +230,18 @@ class Vehicle:
         self._index[_IX_WHEEL_DOF] = self._wheel_dof
         self._index[_IX_TOUCH] = self._touch_adr
         self._index[_IX_WHEEL_SITE] = self._wheel_site
-        self._geometry = np.zeros((_GE_SIZE, 3, 3))
-        self._geometry[_GE_TOP], self._geometry[_GE_BOTTOM] = self._strut_geometry(arm_joints)
+        braked = [k for k, w in enumerate(self.wheels) if w.braked]
+        self._index[_IX_BRAKE] = -1
+        self._index[_IX_BRAKE, braked] = np.arange(len(braked))
+        self._geometry = np.zeros((_GE_SIZE, n, 3))
+        self._geometry[_GE_TOP], self._geometry[_GE_BOTTOM] = self._strut_geometry()
         self._geometry[_GE_PIVOT] = m.body_pos[arm_body]
         self._geometry[_GE_ARM_COM] = m.body_ipos[arm_body]
         self._geometry[_GE_WHEEL] = m.body_pos[wheel_body]
-        struts = (self.gear_data.strut_main,) * 2 + (self.gear_data.strut_tail,)
+        struts = [self.gear_data.struts[w.strut] for w in self.wheels]
         # The hinge's own damping (bearing) from the MJCF; the kernel adds the strut to it.
         bearing = m.dof_damping[self._arm_dof].copy()
-        self._strut_params = np.zeros((3, _SP_SIZE))
+        self._strut_params = np.zeros((n, _SP_SIZE))
         for k, s in enumerate(struts):
             row = self._strut_params[k]
             row[_SP_AREA], row[_SP_VOLUME], row[_SP_PRELOAD] = s.piston_area, s.gas_volume, s.preload_pressure
@@ -619,7 +252,7 @@ class Vehicle:
             row[_SP_EXTENDED] = self.gear.strut_extended_length[k]
         for k, s in enumerate(struts):
             if not s.max_stroke > 1.05 * self.gear.strut_full_stroke[k]:
-                section = "strut_main" if k < 2 else "strut_tail"
+                section = f"{gear_laws.STRUT_PREFIX}{self.wheels[k].strut}"
                 raise gear_laws.GearDataError(
                     f"{self.gear_data.source}: {section}.gas_volume_extended_m3 = "
                     f"{s.gas_volume:g}: allowed above 1.05 x piston area x full stroke "
@@ -642,8 +275,8 @@ class Vehicle:
         self._params[_PA_ANTISKID] = brakes.antiskid_efficiency
         self._params[_PA_FORE_AFT_K] = brakes.tire_fore_aft_stiffness
         self._params[_PA_FORE_AFT_C] = brakes.tire_fore_aft_damping
-        self.brake_command = np.zeros(2)
-        self._brake_deflection = np.zeros(2)
+        self.brake_command = np.zeros(len(braked))
+        self._brake_deflection = np.zeros(len(braked))
         self.set_runway_friction(self.gear_data.runway.friction_dry if runway_friction is None
                                  else runway_friction)
 
@@ -667,8 +300,8 @@ class Vehicle:
         self._pre_args = (d.qpos, self._root_qpos, self._force_body, self._moment_body,
                           d.xfrc_applied[self.fuselage_id], d.qvel, self._root_dof,
                           d.sensordata, d.site_xpos) + self._gear_args[6:]
-        self.peak_tire_loads = np.zeros(3)
-        self.peak_strut_strokes = np.zeros(3)
+        self.peak_tire_loads = np.zeros(n)
+        self.peak_strut_strokes = np.zeros(n)
         self._post_args = (d.qpos, self._root_qpos, d.qvel, self._root_dof, d.sensordata,
                            self._index, self._geometry, self._strut_params,
                            self.peak_tire_loads, self.peak_strut_strokes)
@@ -686,7 +319,8 @@ class Vehicle:
             pre_args=self._pre_args, post_args=self._post_args,
             warning_view=self._warning_view, root_qpos=self._root_qpos,
             root_dof=self._root_dof, wheel_sites=self._wheel_site,
-            wheel_radii=self._wheel_radius, touch_adr=self._touch_adr, arm_qpos=self._arm_qpos,
+            wheel_radii=self._wheel_radius,
+            wheel_main=self.main_wheels.astype(np.int64), touch_adr=self._touch_adr, arm_qpos=self._arm_qpos,
             strut_top=self._geometry[_GE_TOP], strut_bottom=self._geometry[_GE_BOTTOM],
             strut_extended=self.gear.strut_extended_length,
             crash_geoms=np.array(sorted(self._crash_geoms), dtype=np.int64),
@@ -706,7 +340,7 @@ class Vehicle:
 
     @property
     def wheel_dofs(self) -> np.ndarray:
-        """MuJoCo dof addresses of the wheel spin joints, :data:`WHEELS` order."""
+        """MuJoCo dof addresses of the wheel spin joints, :attr:`wheel_names` order."""
         return self._wheel_dof.copy()
 
     @staticmethod
@@ -714,16 +348,32 @@ class Vehicle:
         """The text of MuJoCo's last warning ("" before any)."""
         return _LAST_WARNING[0]
 
-    def _strut_geometry(self, arm_joints):
+    @property
+    def wheel_names(self) -> tuple:
+        """The wheels' names (the vehicle's ``wheels`` list), in the order of every per-wheel
+        array a :class:`Vehicle` returns."""
+        return tuple(w.name for w in self.wheels)
+
+    @property
+    def main_wheels(self) -> np.ndarray:
+        """(n,) True for the wheels of role ``main`` (:attr:`wheel_names` order)."""
+        return np.array([w.is_main for w in self.wheels])
+
+    @property
+    def _tire_types(self) -> list:
+        return [w.tire for w in self.wheels]
+
+    def _strut_geometry(self):
         """Per strut: the top site relative to the arm hinge (hinge parent frame) and the
         bottom site in the arm frame, for :func:`strut_kinematics`; checks that the MJCF
         matches the kernel's assumptions (hinge about y at the arm body origin, arm body not
         rotated, top site on the parent, bottom site on the arm)."""
         m = self.model
-        top = np.zeros((3, 3))
-        bottom = np.zeros((3, 3))
-        for k, w in enumerate(WHEELS):
-            jnt = m.joint(arm_joints[k]).id
+        n = len(self.wheels)
+        top = np.zeros((n, 3))
+        bottom = np.zeros((n, 3))
+        for k, w in enumerate(self.wheel_names):
+            jnt = self._arm_jnt[k]
             arm = int(m.jnt_bodyid[jnt])
             top_site = m.site(f"strut_top_{w}").id
             bottom_site = m.site(f"strut_bottom_{w}").id
@@ -879,7 +529,7 @@ class Vehicle:
         return self.site_velocity_world(f"{rotor}_rotor_hub")
 
     def wheel_centres_world(self) -> np.ndarray:
-        """(3, 3) world positions of the wheel centres [m], rows in :data:`WHEELS` order."""
+        """(n, 3) world positions of the wheel centres [m], rows in :attr:`wheel_names` order."""
         return self.data.site_xpos[self._wheel_site].copy()
 
     def wheel_heights(self) -> np.ndarray:
@@ -888,7 +538,7 @@ class Vehicle:
         f = py_func(wheel_height)
         sx = self.data.site_xpos
         return np.array([f(sx, self._wheel_site[k], self._wheel_radius[k])
-                         for k in range(len(WHEELS))])
+                         for k in range(len(self.wheels))])
 
     def tire_loads(self) -> np.ndarray:
         """Tyre normal loads [N], from the touch sensors."""
@@ -900,8 +550,8 @@ class Vehicle:
 
     def strut_strokes(self) -> np.ndarray:
         """Strut compression from full extension [m] (0 = topped out), from qpos."""
-        out = np.zeros(3)
-        for k in range(3):
+        out = np.zeros(len(self.wheels))
+        for k in range(len(self.wheels)):
             out[k] = strut_stroke(self.data.qpos[self._arm_qpos[k]], self._geometry[_GE_TOP, k],
                                   self._geometry[_GE_BOTTOM, k],
                                   self.gear.strut_extended_length[k])
@@ -909,8 +559,8 @@ class Vehicle:
 
     def strut_rates(self) -> np.ndarray:
         """Strut compression rates [m/s] (> 0 compressing), from qpos and qvel."""
-        out = np.zeros(3)
-        for k in range(3):
+        out = np.zeros(len(self.wheels))
+        for k in range(len(self.wheels)):
             d1 = strut_kinematics(self.data.qpos[self._arm_qpos[k]],
                                   self._geometry[_GE_TOP, k], self._geometry[_GE_BOTTOM, k])[1]
             out[k] = -d1 * self.data.qvel[self._arm_dof[k]]
@@ -920,8 +570,8 @@ class Vehicle:
         """Gas-spring plus orifice force along each strut [N] (> 0 pushing it longer), at the
         current state; the seal friction (a constraint force) is not included."""
         strokes, rates = self.strut_strokes(), self.strut_rates()
-        out = np.zeros(3)
-        for k in range(3):
+        out = np.zeros(len(self.wheels))
+        for k in range(len(self.wheels)):
             p = self._strut_params[k]
             out[k] = (strut_gas_force(min(strokes[k], p[_SP_STROKE]), p[_SP_AREA], p[_SP_VOLUME], p[_SP_PRELOAD],
                                       p[_SP_EXPONENT], self.gear_data.ambient_pressure)
@@ -971,7 +621,7 @@ class Vehicle:
 
         Found once by bisection on each trailing-arm angle until the strut tendon reaches its
         full-extension length (its upper range limit), on a scratch copy of the data. Returns
-        ``wheels`` (3, 3) wheel-centre positions [m], ``arm_angles`` (3,) [rad] and
+        ``wheels`` (n, 3) wheel-centre positions [m], ``arm_angles`` (n,) [rad] and
         ``cg_offset`` (3,) [m], the whole-aircraft centre of mass (gear included) relative to
         the fuselage origin.
         """
@@ -982,8 +632,8 @@ class Vehicle:
         mujoco.mj_resetDataKeyframe(m, d, self._key_parked)
         q = self._root_qpos
         d.qpos[q:q + 7] = (0.0, 0.0, 10.0, 1.0, 0.0, 0.0, 0.0)
-        angles = np.zeros(3)
-        for k in range(3):
+        angles = np.zeros(len(self.wheels))
+        for k in range(len(self.wheels)):
             adr = int(self._arm_qpos[k])
             target = float(self.gear.strut_extended_length[k])
 
@@ -1023,7 +673,7 @@ class Vehicle:
         heading /= np.linalg.norm(heading)
         v = self._root_dof
         self.data.qvel[v:v + 3] = speed * heading
-        for k in range(3):
+        for k in range(len(self.wheels)):
             self.data.qvel[self._wheel_dof[k]] = -speed / self.gear.tire_radius[k]
         self.refresh()
 
@@ -1040,7 +690,7 @@ class Vehicle:
         self.data.qfrc_applied[:] = 0.0
 
     def set_drop(self, sink_rate: float, clearance: float = 0.001, lift: float = 0.0) -> None:
-        """Start a drop test: gear fully extended, level in the attitude in which all three
+        """Start a drop test: gear fully extended, level in the attitude in which all the
         tyres touch at once (14 CFR 29.479(a)(1)), the lowest tyre ``clearance`` [m] above the
         runway, falling so that the tyres meet the runway at ``sink_rate`` [m/s] under
         gravity less a constant ``lift`` [N] (the caller applies that lift each step, e.g.
@@ -1052,14 +702,21 @@ class Vehicle:
         self.set_arm_angles(gear["arm_angles"])
         wheels = gear["wheels"]
         # Pitch (nose up > 0) that puts the main and tail tyre bottoms level.
-        x_main = 0.5 * (wheels[0, 0] + wheels[1, 0])
-        z_main = 0.5 * (wheels[0, 2] + wheels[1, 2]) - self._wheel_radius[0]
-        x_tail, z_tail = wheels[2, 0], wheels[2, 2] - self._wheel_radius[2]
-        pitch = math.atan2(z_tail - z_main, x_main - x_tail)
+        # (the mean of the main wheels' and of the others')
+        bottoms = wheels[:, 2] - self._wheel_radius
+        main = self.main_wheels
+        x_main, z_main = np.mean(wheels[main, 0]), np.mean(bottoms[main])
+        x_tail, z_tail = np.mean(wheels[~main, 0]), np.mean(bottoms[~main])
+        # (the other wheels may be behind the mains, a tail wheel, or ahead, a nose wheel)
+        if x_main > x_tail:
+            pitch = math.atan2(z_tail - z_main, x_main - x_tail)
+        else:
+            pitch = math.atan2(z_main - z_tail, x_tail - x_main)
         q = self._root_qpos
         d.qpos[q + 3:q + 7] = (math.cos(pitch / 2), 0.0, -math.sin(pitch / 2), 0.0)
         rot = self.rotation()
-        lowest = min(float(rot[2] @ wheels[k]) - self._wheel_radius[k] for k in range(3))
+        lowest = min(float(rot[2] @ wheels[k]) - self._wheel_radius[k]
+                     for k in range(len(self.wheels)))
         d.qpos[q + 2] = clearance - lowest
         g = -float(m.opt.gravity[2])
         accel = g - lift / self.gross_mass
@@ -1069,13 +726,13 @@ class Vehicle:
         self._warning_total = int(self._warning_view.sum())
 
     def set_arm_angles(self, angles) -> None:
-        """Set the three trailing-arm angles [rad] (e.g. :meth:`extended_gear` for a flight start)."""
-        for k in range(3):
+        """Set the trailing-arm angles [rad], :attr:`wheel_names` order (e.g. :meth:`extended_gear` for a flight start)."""
+        for k in range(len(self.wheels)):
             self.data.qpos[self._arm_qpos[k]] = angles[k]
 
     @property
     def tire_radii(self) -> np.ndarray:
-        """Undeformed tyre radii [m], :data:`WHEELS` order."""
+        """Undeformed tyre radii [m], :attr:`wheel_names` order."""
         return self._wheel_radius.copy()
 
     # ------------------------------------------------------------------ forces

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from mjroll.controllers.gains import load_gains
 from mjroll.aircraft_data import check_surface_sites, load_aircraft_data
-from mjroll.gear import load_gear_data
+from mjroll.gear import check_wheels, load_gear_data
 from mjroll.mjcf_contract import mjcf_names
 from mjroll.vehicles import VehicleSpec, vehicle_spec
 
@@ -34,7 +34,7 @@ def check_vehicle(name: str) -> VehicleSpec:
     data = load_aircraft_data(spec.force_data)
     check_surface_sites(data, mjcf_names(spec.scene)["site"],
                         source=f"{spec.mjcf.name} (scene {spec.scene.name})")
-    load_gear_data(spec.gear_data)
+    check_wheels(load_gear_data(spec.gear_data), spec)
     for pilot, path in spec.pilot_gains.items():
         if pilot == "paper":
             load_gains(path)

@@ -32,7 +32,6 @@ import sys
 import mujoco
 from vehicle_arg import add_vehicle_argument, run
 
-from mjroll.layout import WHEELS
 from mjroll.vehicle import Vehicle
 
 
@@ -42,9 +41,10 @@ def solrefs(vehicle: Vehicle) -> dict:
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, model.key("parked").id)
     mujoco.mj_forward(model, data)
-    # the tyre geoms, in the order of the vehicle's gear arrays
+    # the tyre geoms, in the order of the vehicle's gear arrays (its wheels list)
     stated = {f"tire_{w}": (float(vehicle.gear.tire_stiffness[i]),
-                            float(vehicle.gear.tire_damping[i])) for i, w in enumerate(WHEELS)}
+                            float(vehicle.gear.tire_damping[i]))
+              for i, w in enumerate(vehicle.wheel_names)}
     out = {}
     for i in range(data.ncon):
         c = data.contact[i]

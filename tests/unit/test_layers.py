@@ -18,7 +18,7 @@ LAYERS = {
     "units": 1, "frames": 1, "_jit": 1, "params": 1, "layout": 1,
     "errors": 1, "yamlio": 1, "suffixes": 1,  # the input layer: error base, reader, suffixes
     "atmosphere": 2,
-    "config": 3, "types": 3, "pilots": 3, "vehicles": 3,
+    "config": 3, "types": 3, "pilots": 3, "vehicles": 3, "summary_fields": 3,
     "scenario_schema": 3, "scenario_load": 3, "scenario_export": 3, "mjcf_contract": 3,
     "controllers": 3,  # the pilots package (mjroll.controllers): config, types, input layer
     "outputs": 3,  # output files and provenance: beside the configuration (sim.py writes)
@@ -26,7 +26,8 @@ LAYERS = {
     "airframe_params": 4, "aircraft_data": 4,
     "engine": 4, "forces": 4,
     "vehicle_check": 4, "runnable": 4,  # what validate and run refuse before simulating
-    "vehicle": 5, "mjstep": 5,
+    "gear_kernel": 4,  # the compiled gear laws over packed arrays (no MuJoCo)
+    "vehicle": 5, "mjstep": 5, "physics_model": 5,
     # the aircraft in one state (trim, its speeds) and the logic read each step
     "flight": 6, "trim": 6, "speeds": 6, "phases": 6, "metrics": 6, "history": 6,
     # the takeoff: the loop and the simulation (and the forks of a simulation)
