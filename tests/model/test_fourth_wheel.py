@@ -186,3 +186,99 @@ def test_the_paper_takeoff_with_four_wheels_succeeds_near_the_three_wheel_distan
     summary, _ = _run(tmp_path, "paper_fig5.yaml")
     assert summary["outcome"] == "success"
     assert summary["cto_distance_ft"] == pytest.approx(3632.3, rel=0.03)
+
+
+# --------------------------------------------------------------------------- another shape
+SHAPED = "apache4w"
+
+
+def _drop_wing(forces_path: Path, mjcf_path: Path) -> None:
+    """The stub wing out of the copy: its force-data entry and its MJCF site (the wing's site is
+    required only by the wing)."""
+    raw = yaml.safe_load(forces_path.read_text())
+    del raw["surfaces"]["wing"]
+    forces_path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    tree = ET.parse(mjcf_path)
+    fuselage = tree.getroot().find(".//body[@name='fuselage']")
+    fuselage.remove(fuselage.find("site[@name='wing_ac']"))
+    tree.write(mjcf_path)
+
+
+@pytest.fixture(scope="module")
+def shaped_dir(tmp_path_factory):
+    """A copy of the Apache folder without its stub wing and with a fourth wheel: data only."""
+    base = tmp_path_factory.mktemp("shaped")
+    shutil.copytree(ASSETS / "apache", base / SHAPED)
+    for xml in ("apache.xml", "runway_scene.xml"):
+        shutil.copy(ASSETS / xml, base / xml)
+    _split_tail_wheel(base / "apache.xml")
+    _drop_wing(base / SHAPED / "forces.yaml", base / "apache.xml")
+    manifest = base / SHAPED / "vehicle.yaml"
+    raw = yaml.safe_load(manifest.read_text())
+    raw["name"] = SHAPED
+    raw["wheels"] = [w for w in raw["wheels"] if w["role"] == "main"] + [
+        {"name": n, "role": "tail", "strut": "tail_pair", "tire": "tail", "braked": False}
+        for n in ("tail", "tail2")]
+    manifest.write_text(yaml.safe_dump(raw, sort_keys=False))
+    gear = base / SHAPED / "gear.yaml"
+    raw = yaml.safe_load(gear.read_text())
+    raw["strut_tail_pair"] = _halve_strut(raw.pop("strut_tail"))
+    gear.write_text(yaml.safe_dump(raw, sort_keys=False))
+    return base
+
+
+@pytest.mark.slow
+def test_a_wingless_four_wheel_copy_flies_run_and_runway(shaped_dir, tmp_path, monkeypatch,
+                                                          capsys):
+    """The issue's must-show: no wing, a fourth wheel, ``run`` and ``runway`` with no code
+    edit, each ending in a stated answer.
+
+    Without its stub wing the aircraft needs more power in forward flight (the wing carries
+    part of the weight there: q S C_L ~ 500 Pa x 6 m^2 x 0.3 ~ 1 kN at 55 kt, and its lift costs
+    less power than the rotor's), so its minimum-power speed and its TOSS rise above the
+    AH-64A's (mjroll: V_MIN 55.4, TOSS 61.1 KTAS); measured 57.9 and 64.7 KTAS. At the paper's
+    74-ft CDP its one-engine dive then ends below the 15-ft floor (a named outcome, measured
+    12.7 ft); with the CDP at 100 ft the continued takeoff succeeds, and the required runway
+    of the Category A takeoff there is, by its definition (FAR 29.53-29.62), the largest
+    distance any failure point needed, and at least the distance to the CDP."""
+    monkeypatch.setenv("MJROLL_VEHICLES_DIR", str(shaped_dir))
+    from mjroll.vehicle_check import check_vehicle
+
+    spec = check_vehicle(SHAPED)
+    assert spec.wheel_names == ("left", "right", "tail", "tail2")
+
+    def run(*sets):
+        out = tmp_path / f"run{len(list(tmp_path.iterdir()))}"
+        args = ["run", str(ROOT / "scenarios" / "paper_fig5.yaml"), "--quiet", "--out", str(out),
+                "--set", f"vehicle.model={SHAPED}"]
+        for item in sets:
+            args += ["--set", item]
+        assert cli.main(args) == 0, capsys.readouterr().err
+        return json.loads((out / "summary.json").read_text())
+
+    paper = run()
+    assert paper["toss_kt"] > 61.13 + 1.0 and paper["v_min_kt"] > 55.41 + 1.0
+    assert paper["outcome"] in ("success", "below_15ft"), paper["reason"]
+    higher = run("procedure.cdp_height_ft=100")
+    assert higher["outcome"] == "success", higher.get("reason")
+    assert higher["min_wheel_height_ft"] >= 15.0
+    capsys.readouterr()
+    assert cli.main(["runway", str(ROOT / "scenarios" / "category_a.yaml"), "--quiet", "--json",
+                     "--workers", "1", "--spacing-s", "5", "--out", str(tmp_path / "runway"),
+                     "--set", f"vehicle.model={SHAPED}",
+                     "--set", "procedure.cdp_height_ft=100"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    # every failure point ends in a stated outcome; the verdict is recounted from them here
+    points = doc["failures"]
+    assert len(points) >= 10
+    assert all(p["decision"] in ("reject", "continue") and p["outcome"] for p in points)
+    unsafe = [p for p in points if p["outcome"] not in ("stopped", "success")]
+    assert doc["unsafe_points"] == len(unsafe)
+    stops = [p["distance_needed_ft"] for p in points if p["outcome"] == "stopped"]
+    goes = [p["distance_needed_ft"] for p in points if p["outcome"] == "success"]
+    assert doc["rto_distance_ft"] == pytest.approx(max(stops), rel=1e-12)
+    assert doc["cto_distance_ft"] == pytest.approx(max(goes), rel=1e-12)
+    if unsafe:   # measured: with 1 s of recognition the failures at the CDP dive below 15 ft
+        assert doc["safe"] is False and doc["required_runway_ft"] is None
+    else:
+        assert doc["required_runway_ft"] == pytest.approx(max(stops + goes), rel=1e-12)
