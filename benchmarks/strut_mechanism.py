@@ -24,7 +24,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from mjroll import gear, units
+from mjroll import gear, gear_data, units
 from mjroll.gear_kernel import strut_kinematics
 from mjroll.physics_model import assets_dir
 from mjroll.vehicle import SimulationError, Vehicle
@@ -58,7 +58,7 @@ def held_drop(sink_rate, dt, integrator, duration=1.5):
     d = mujoco.MjData(m)
     d.qpos[:] = v.data.qpos
     d.qvel[:] = v.data.qvel
-    data = gear.load_gear_data()
+    data = gear_data.load_gear_data()
     struts = [data.struts[w.strut] for w in vehicle_spec(DEFAULT_VEHICLE).wheels]
     geometry = []
     for k, w in enumerate(("left", "right", "tail")):

@@ -43,6 +43,7 @@ import mujoco
 import numpy as np
 
 from mjroll import gear as gear_laws
+from mjroll import gear_data as gear_files
 from mjroll.gear import strut_gas_force
 from mjroll._jit import py_func
 from mjroll.frames import euler_from_quat, quat_to_matrix
@@ -146,7 +147,7 @@ class Vehicle:
     wheels : tuple of mjroll.vehicles.WheelSpec
         The vehicle's wheels (its manifest's list): every per-wheel array is in this order
         (:attr:`wheel_names`).
-    gear_data : mjroll.gear.GearData
+    gear_data : mjroll.gear_data.GearData
         The gear parameters in use, with their provenance.
     spec : mjroll.vehicles.VehicleSpec
         The vehicle's manifest: its files, weight and attitude limits, initial controls.
@@ -171,7 +172,7 @@ class Vehicle:
             m.opt.timestep = float(timestep)
         if integrator is not None:
             m.opt.integrator = INTEGRATORS[integrator]
-        self.gear_data = gear_laws.load_gear_data(gear_file if gear_file is not None
+        self.gear_data = gear_files.load_gear_data(gear_file if gear_file is not None
                                                   else self.spec.gear_data)
 
         self.fuselage_id = m.body("fuselage").id
@@ -189,7 +190,7 @@ class Vehicle:
         # The wheels of the vehicle's list, each one's MuJoCo names from its name by the rule
         # of mjroll.mjcf_contract.WHEEL_NAMES; every per-wheel array is in this order.
         self.wheels = self.spec.wheels
-        gear_laws.check_wheels(self.gear_data, self.spec)
+        gear_files.check_wheels(self.gear_data, self.spec)
         names = self.wheel_names
         n = len(names)
         self._wheel_site = np.array([m.site(f"wheel_{w}").id for w in names])
@@ -252,8 +253,8 @@ class Vehicle:
             row[_SP_EXTENDED] = self.gear.strut_extended_length[k]
         for k, s in enumerate(struts):
             if not s.max_stroke > 1.05 * self.gear.strut_full_stroke[k]:
-                section = f"{gear_laws.STRUT_PREFIX}{self.wheels[k].strut}"
-                raise gear_laws.GearDataError(
+                section = f"{gear_files.STRUT_PREFIX}{self.wheels[k].strut}"
+                raise gear_files.GearDataError(
                     f"{self.gear_data.source}: {section}.gas_volume_extended_m3 = "
                     f"{s.gas_volume:g}: allowed above 1.05 x piston area x full stroke "
                     f"({1.05 * s.piston_area * self.gear.strut_full_stroke[k]:.4g} m^3 for the "

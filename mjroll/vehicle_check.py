@@ -3,7 +3,7 @@
 :func:`check_vehicle` loads every file of a vehicle's folder with its own loader, each with
 the strict reader and the range checks of the input layer: the manifest and the MJCF names
 (:func:`mjroll.vehicles.vehicle_spec`, :mod:`mjroll.mjcf_contract`), the force data
-(:func:`mjroll.aircraft_data.load_aircraft_data`), the gear data (:func:`mjroll.gear.load_gear_data`)
+(:func:`mjroll.aircraft_data.load_aircraft_data`), the gear data (:func:`mjroll.gear_data.load_gear_data`)
 and the paper pilot's gains (:func:`mjroll.controllers.gains.load_gains`). The first problem is
 raised as the loader's :class:`mjroll.errors.InputDataError` subclass (one line). The same
 loaders run when a vehicle is built for a flight, so what validate accepts, run accepts.
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from mjroll.controllers.gains import load_gains
 from mjroll.aircraft_data import check_surface_sites, load_aircraft_data
-from mjroll.gear import check_wheels, load_gear_data
+from mjroll.gear_data import check_wheels, load_gear_data
 from mjroll.mjcf_contract import mjcf_names
 from mjroll.vehicles import VehicleSpec, vehicle_spec
 
@@ -26,7 +26,7 @@ def check_vehicle(name: str) -> VehicleSpec:
     """Load and check the whole vehicle ``name``: its manifest and MJCF names
     (:func:`vehicle_spec`), its force data (:func:`mjroll.aircraft_data.load_aircraft_data`) and the
     MJCF sites its lifting surfaces name (:func:`mjroll.aircraft_data.check_surface_sites`), its gear
-    data (:func:`mjroll.gear.load_gear_data`) and the gains file of every pilot it lists
+    data (:func:`mjroll.gear_data.load_gear_data`) and the gains file of every pilot it lists
     (the paper pilot's with :func:`mjroll.controllers.gains.load_gains`). Raises the loader's
     :class:`mjroll.errors.InputDataError` subclass (one line) on the first problem; MuJoCo is
     not imported."""

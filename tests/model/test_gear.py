@@ -41,7 +41,7 @@ import numpy as np
 import pytest
 import yaml
 
-from mjroll import config, gear, sim, units
+from mjroll import config, gear_data, sim, units
 from mjroll.vehicle import Vehicle
 
 WHEELS = ("left", "right", "tail")   # the AH-64A's wheels (assets/apache/vehicle.yaml)
@@ -408,7 +408,7 @@ def braked_stop(speed, command=1.0, runway_friction=None, after=3.0, **vehicle_a
 
 @pytest.mark.parametrize("surface", ["dry", "wet"])
 def test_braked_stop_matches_the_closed_form(surface):
-    data = gear.load_gear_data()
+    data = gear_data.load_gear_data()
     mu = data.runway.friction_dry if surface == "dry" else data.runway.friction_wet
     speed = 40 * units.KT
     r = braked_stop(speed, runway_friction=mu)
@@ -422,7 +422,7 @@ def test_braked_stop_matches_the_closed_form(surface):
 
 
 def test_wet_stop_is_longer_than_dry():
-    data = gear.load_gear_data()
+    data = gear_data.load_gear_data()
     dry = braked_stop(40 * units.KT, runway_friction=data.runway.friction_dry)
     wet = braked_stop(40 * units.KT, runway_friction=data.runway.friction_wet)
     assert wet["distance"] > 1.3 * dry["distance"]
@@ -479,12 +479,12 @@ def test_brakes_do_nothing_in_the_air():
 
 
 def test_runway_friction_sets_the_tyres_and_rejects_bad_values():
-    wet = gear.load_gear_data().runway.friction_wet
+    wet = gear_data.load_gear_data().runway.friction_wet
     v = Vehicle(runway_friction=wet)
     for w in WHEELS:
         assert v.model.geom_friction[v.model.geom(f"tire_{w}").id, 0] == wet
     assert v.runway_friction == wet
-    assert Vehicle().runway_friction == gear.load_gear_data().runway.friction_dry
+    assert Vehicle().runway_friction == gear_data.load_gear_data().runway.friction_dry
     with pytest.raises(ValueError, match=r"runway_friction = 2\.5: allowed 0\.05 to 1\.5"):
         Vehicle(runway_friction=2.5)
 
@@ -514,7 +514,7 @@ def test_tow_tracks_the_centreline(tow_result):
 
 # --------------------------------------------------------------------------- data file
 def _bad_file(tmp_path, edit):
-    raw = yaml.safe_load(gear.default_gear_path().read_text())
+    raw = yaml.safe_load(gear_data.default_gear_path().read_text())
     edit(raw)
     path = tmp_path / "gear.yaml"
     path.write_text(yaml.safe_dump(raw))
@@ -536,13 +536,13 @@ def _bad_file(tmp_path, edit):
 ])
 def test_bad_gear_file_names_file_key_and_value(tmp_path, edit, message):
     path = _bad_file(tmp_path, edit)
-    with pytest.raises(gear.GearDataError, match=message):
-        gear.load_gear_data(path)
+    with pytest.raises(gear_data.GearDataError, match=message):
+        gear_data.load_gear_data(path)
 
 
 def test_gas_volume_must_exceed_the_swept_volume(tmp_path):
     path = _bad_file(tmp_path, lambda r: r["strut_main"]["gas_volume_extended_m3"].update(value=1e-3))
-    with pytest.raises(gear.GearDataError, match=r"strut_main\.gas_volume_extended_m3 = 0\.001: allowed above"):
+    with pytest.raises(gear_data.GearDataError, match=r"strut_main\.gas_volume_extended_m3 = 0\.001: allowed above"):
         Vehicle(gear_file=path)
 
 

@@ -83,14 +83,7 @@ def test_cheap_commands_import_no_mujoco(argv):
     assert not [m for m in got["heavy"] if m.split(".")[0] == "mujoco"], got["heavy"]
 
 
-@pytest.mark.parametrize("argv", [
-    ["scenarios"],
-    pytest.param(["validate", "paper_fig5"], marks=pytest.mark.xfail(strict=True, reason=(
-        "validate still imports numba through one module: vehicle_check loads the gear data "
-        "with mjroll.gear.load_gear_data, whose module holds the gear laws' njit kernels (the "
-        "force data, mjroll.aircraft_data, and the pilot, PaperPilot.check, no longer import "
-        "kernels)"))),
-])
+@pytest.mark.parametrize("argv", [["scenarios"], ["validate", "paper_fig5"]])
 def test_cheap_commands_import_neither_numba_nor_mujoco(argv):
     got, done = _probe(argv)
     assert got["code"] == 0, done.stderr[-2000:]

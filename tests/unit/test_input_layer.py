@@ -119,7 +119,7 @@ def _error_classes():
     from mjroll import chart, cli, executor, optimize, pilots, runway, sweep, vehicles
     from mjroll.config import ScenarioError, YamlTooLargeError
     from mjroll.aircraft_data import AircraftDataError
-    from mjroll.gear import GearDataError
+    from mjroll.gear_data import GearDataError
     from mjroll.mjcf_contract import MjcfNameError
 
     return [ScenarioError, YamlTooLargeError, AircraftDataError, GearDataError,

@@ -23,7 +23,7 @@ LAYERS = {
     "controllers": 3,  # the pilots package (mjroll.controllers): config, types, input layer
     "outputs": 3,  # output files and provenance: beside the configuration (sim.py writes)
     "rotor": 4, "rotor_params": 4, "rotor_algebra": 4, "aero": 4, "surfaces": 4, "gear": 4,
-    "airframe_params": 4, "aircraft_data": 4,
+    "airframe_params": 4, "aircraft_data": 4, "gear_data": 4,
     "engine": 4, "forces": 4,
     "vehicle_check": 4, "runnable": 4,  # what validate and run refuse before simulating
     "gear_kernel": 4,  # the compiled gear laws over packed arrays (no MuJoCo)
