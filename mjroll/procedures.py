@@ -35,8 +35,7 @@ from mjroll.metrics import rejected_takeoff_metrics, takeoff_metrics
 from mjroll.phases import (
     KIND_ALL_ENGINES, KIND_CATEGORY_A, KIND_CONTINUED, TakeoffPhases, TakeoffPlan,
 )
-from mjroll.pilots import PilotError, resolve_pilot
-from mjroll.runnable import NotAvailableError, pilot_gains_file
+from mjroll.runnable import NotAvailableError, pilot_class, pilot_gains_file
 from mjroll.speeds import derived_speeds, takeoff_speeds
 from mjroll.types import Command, Observation
 from mjroll.vehicle import SimulationError, Vehicle
@@ -281,14 +280,7 @@ class Takeoff(Procedure):
         self.command = Command()
         self.phases = TakeoffPhases(self.plan, self.command)
         pilot_cfg = scenario.pilot
-        if pilot_cfg.controller == "none":
-            raise NotAvailableError(
-                f"{scenario.source}: pilot.controller = 'none': procedure.kind = "
-                f"{proc.kind!r} needs a pilot; allowed: a registered pilot such as 'paper'")
-        try:
-            cls = resolve_pilot(pilot_cfg.controller, scenario.source)
-        except PilotError as exc:
-            raise NotAvailableError(str(exc)) from None
+        cls = pilot_class(scenario)
         self.pilot_every = max(1, int(round(1.0 / (pilot_cfg.update_rate * vehicle.timestep))))
         self._step_count = 0
         gains = pilot_gains_file(scenario, vehicle.spec)

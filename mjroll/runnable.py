@@ -17,7 +17,7 @@ from __future__ import annotations
 from mjroll.pilots import PilotError, resolve_pilot
 from mjroll.scenario_schema import PROCEDURE_KINDS, TAKEOFF_KINDS
 
-__all__ = ["NotAvailableError", "check_runnable", "pilot_gains_file"]
+__all__ = ["NotAvailableError", "check_runnable", "pilot_class", "pilot_gains_file"]
 
 
 class NotAvailableError(RuntimeError):
@@ -38,6 +38,21 @@ def pilot_gains_file(scenario, spec):
     return spec.gains_file(name)
 
 
+def pilot_class(scenario):
+    """The pilot class a takeoff scenario names (``pilot.controller``), resolved; raises
+    :class:`NotAvailableError` (one line) for ``none`` or a pilot that does not resolve."""
+    pilot = scenario.pilot
+    if pilot.controller == "none":
+        raise NotAvailableError(
+            f"{scenario.source}: pilot.controller = 'none': procedure.kind = "
+            f"{scenario.procedure.kind!r} needs a pilot; allowed: a registered pilot such as "
+            "'paper'")
+    try:
+        return resolve_pilot(pilot.controller, scenario.source)
+    except PilotError as exc:
+        raise NotAvailableError(str(exc)) from None
+
+
 def check_runnable(scenario) -> None:
     """Refuse, before anything is simulated, what :func:`mjroll.sim.run` would refuse: a
     procedure this version cannot fly, a takeoff without a pilot, a pilot that does not
@@ -51,14 +66,10 @@ def check_runnable(scenario) -> None:
     if kind not in TAKEOFF_KINDS:
         return
     pilot = scenario.pilot
-    if pilot.controller == "none":
-        raise NotAvailableError(
-            f"{scenario.source}: pilot.controller = 'none': procedure.kind = {kind!r} needs a "
-            f"pilot; allowed: a registered pilot such as 'paper'")
+    cls = pilot_class(scenario)
     from mjroll.vehicles import vehicle_spec
 
     try:
-        cls = resolve_pilot(pilot.controller, scenario.source)
         # a pilot's optional check() refuses what building it would, without building it
         # (the paper pilot's needs no numba); else it is built
         check = getattr(cls, "check", None)
