@@ -1,4 +1,4 @@
-"""Thirty broken vehicle folders, each refused by ``mjroll validate`` and ``mjroll run``.
+"""Forty-one broken vehicle folders, each refused by ``mjroll validate`` and ``mjroll run``.
 
 Each case copies the bundled AH-64A folder (``assets/apache`` and the MJCF and scene it
 names) into a temporary folder, breaks one thing (a typo in a key, a duplicate key, a zero, a
