@@ -6,8 +6,16 @@ import os
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 import pathlib
+import signal
 
 import pytest
+
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    # A suite started in the background (nohup, or `&` without job control) inherits SIGINT
+    # ignored, and so would every command the Ctrl-C tests start (an ignored signal stays
+    # ignored across exec, and Python then installs no KeyboardInterrupt handler): give the
+    # test process its default handler, so the commands it starts get theirs.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 FAST_TIERS = ("unit", "model")
 """Folders whose tests make the fast tier (``pytest -m "not slow"``), with every test marked
