@@ -97,25 +97,44 @@ def _halve_strut(section: dict) -> dict:
     return out
 
 
-@pytest.fixture(scope="module")
-def vehicles_dir(tmp_path_factory):
-    base = tmp_path_factory.mktemp("vehicles")
-    shutil.copytree(ASSETS / "apache", base / NAME)
+def _four_wheel_copy(base: Path, name: str, *, wingless: bool = False) -> Path:
+    """``base/name``: the Apache folder with its tail wheel split into a pair (and, if
+    ``wingless``, without its stub wing), its MJCF and scene beside it; returns ``base``."""
+    shutil.copytree(ASSETS / "apache", base / name)
     for xml in ("apache.xml", "runway_scene.xml"):   # the manifest names ../apache.xml ...
         shutil.copy(ASSETS / xml, base / xml)
     _split_tail_wheel(base / "apache.xml")
-    manifest = base / NAME / "vehicle.yaml"
+    if wingless:
+        _drop_wing(base / name / "forces.yaml", base / "apache.xml")
+    manifest = base / name / "vehicle.yaml"
     raw = yaml.safe_load(manifest.read_text())
-    raw["name"] = NAME
+    raw["name"] = name
     raw["wheels"] = [w for w in raw["wheels"] if w["role"] == "main"] + [
         {"name": n, "role": "tail", "strut": "tail_pair", "tire": "tail", "braked": False}
         for n in ("tail", "tail2")]
     manifest.write_text(yaml.safe_dump(raw, sort_keys=False))
-    gear = base / NAME / "gear.yaml"
+    gear = base / name / "gear.yaml"
     raw = yaml.safe_load(gear.read_text())
     raw["strut_tail_pair"] = _halve_strut(raw.pop("strut_tail"))
     gear.write_text(yaml.safe_dump(raw, sort_keys=False))
     return base
+
+
+def _drop_wing(forces_path: Path, mjcf_path: Path) -> None:
+    """The stub wing out of the copy: its force-data entry and its MJCF site (the wing's site is
+    required only by the wing)."""
+    raw = yaml.safe_load(forces_path.read_text())
+    del raw["surfaces"]["wing"]
+    forces_path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    tree = ET.parse(mjcf_path)
+    fuselage = tree.getroot().find(".//body[@name='fuselage']")
+    fuselage.remove(fuselage.find("site[@name='wing_ac']"))
+    tree.write(mjcf_path)
+
+
+@pytest.fixture(scope="module")
+def vehicles_dir(tmp_path_factory):
+    return _four_wheel_copy(tmp_path_factory.mktemp("vehicles"), NAME)
 
 
 @pytest.fixture
@@ -192,39 +211,10 @@ def test_the_paper_takeoff_with_four_wheels_succeeds_near_the_three_wheel_distan
 SHAPED = "apache4w"
 
 
-def _drop_wing(forces_path: Path, mjcf_path: Path) -> None:
-    """The stub wing out of the copy: its force-data entry and its MJCF site (the wing's site is
-    required only by the wing)."""
-    raw = yaml.safe_load(forces_path.read_text())
-    del raw["surfaces"]["wing"]
-    forces_path.write_text(yaml.safe_dump(raw, sort_keys=False))
-    tree = ET.parse(mjcf_path)
-    fuselage = tree.getroot().find(".//body[@name='fuselage']")
-    fuselage.remove(fuselage.find("site[@name='wing_ac']"))
-    tree.write(mjcf_path)
-
-
 @pytest.fixture(scope="module")
 def shaped_dir(tmp_path_factory):
     """A copy of the Apache folder without its stub wing and with a fourth wheel: data only."""
-    base = tmp_path_factory.mktemp("shaped")
-    shutil.copytree(ASSETS / "apache", base / SHAPED)
-    for xml in ("apache.xml", "runway_scene.xml"):
-        shutil.copy(ASSETS / xml, base / xml)
-    _split_tail_wheel(base / "apache.xml")
-    _drop_wing(base / SHAPED / "forces.yaml", base / "apache.xml")
-    manifest = base / SHAPED / "vehicle.yaml"
-    raw = yaml.safe_load(manifest.read_text())
-    raw["name"] = SHAPED
-    raw["wheels"] = [w for w in raw["wheels"] if w["role"] == "main"] + [
-        {"name": n, "role": "tail", "strut": "tail_pair", "tire": "tail", "braked": False}
-        for n in ("tail", "tail2")]
-    manifest.write_text(yaml.safe_dump(raw, sort_keys=False))
-    gear = base / SHAPED / "gear.yaml"
-    raw = yaml.safe_load(gear.read_text())
-    raw["strut_tail_pair"] = _halve_strut(raw.pop("strut_tail"))
-    gear.write_text(yaml.safe_dump(raw, sort_keys=False))
-    return base
+    return _four_wheel_copy(tmp_path_factory.mktemp("shaped"), SHAPED, wingless=True)
 
 
 @pytest.mark.slow
