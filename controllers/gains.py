@@ -28,7 +28,7 @@ from mjroll import yamlio
 from mjroll.errors import InputDataError, one_line, show
 from mjroll.suffixes import factor, split_suffix
 
-__all__ = ["GAIN_KEYS", "PilotGainsError", "load_gains"]
+__all__ = ["GAIN_KEYS", "GROUND_TECHNIQUES", "PilotGainsError", "load_gains"]
 
 _CONVERTED = ("_deg_s", "_deg", "_fpm", "_ft", "_s")
 """Suffixes of gains converted to SI (the key loses its suffix in the loaded dict)."""
@@ -47,7 +47,8 @@ GAIN_KEYS = {
     "collective": ("kp", "ki", "kd", "min_deg", "max_deg", "rate_limit_deg_s", "rotor_speed_ref",
                    "rotor_speed_gain", "weight_on_wheels_min", "weight_on_wheels_gain"),
     "longitudinal": ("speed_kp", "speed_ki", "climb_accel", "speed_jerk", "oei_accel",
-                     "vy_accel", "ground_disc_tilt_deg", "ground_tilt_thrust_gain",
+                     "vy_accel", "ground_technique", "ground_speed_kp", "ground_speed_ki",
+                     "ground_disc_tilt_deg", "ground_tilt_thrust_gain",
                      "ground_disc_tilt_max_deg", "ground_kp", "ground_ki",
                      "trim_time_constant_s", "pitch_rate_limit_deg_s", "pitch_min_deg",
                      "pitch_max_deg", "rod_limit_fpm", "rod_gain", "pitch_time_constant_s",
@@ -65,6 +66,14 @@ GAIN_KEYS = {
 The values are the vehicle's: each bundled vehicle has a gains file for this pilot
 (``assets/<vehicle>/paper_pilot.yaml``); a scenario's ``pilot.gains_file`` replaces it. Every
 key must be given: there are no defaults in code."""
+
+
+GROUND_TECHNIQUES = ("track_v_lo", "fixed_tilt")
+"""``longitudinal.ground_technique``, the one gain that is a name: how the stick flies the
+ground roll. ``track_v_lo``: the paper's, the disc tilt from a PI on the speed error to V_LO
+(``ground_speed_kp``, ``ground_speed_ki``, at most ``ground_disc_tilt_max_deg``);
+``fixed_tilt``: the disc held at ``ground_disc_tilt_deg``. Loaded as its index here."""
+_CHOICES = {("longitudinal", "ground_technique"): GROUND_TECHNIQUES}
 
 
 class PilotGainsError(InputDataError):
@@ -118,6 +127,13 @@ def _load_gains(name, mtime_ns, size) -> dict:
                 raise PilotGainsError(f"{path}: {section}.{show_value(key)} is not a known "
                                       f"gain; {_nearest(key, keys)}allowed: "
                                       f"{', '.join(sorted(keys))}")
+            choices = _CHOICES.get((section, key))
+            if choices is not None:
+                if not isinstance(value, str) or value not in choices:
+                    raise PilotGainsError(f"{path}: {section}.{key} = {show_value(value)}: "
+                                          f"{_nearest(value, choices)}allowed: "
+                                          f"{', '.join(choices)}")
+                continue
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise PilotGainsError(f"{path}: {section}.{key} = {show_value(value)}: allowed: "
                                       "a finite number")
@@ -138,6 +154,9 @@ def _load_gains(name, mtime_ns, size) -> dict:
                 raise PilotGainsError(f"{path}: {section}.{key}: missing (every gain must be "
                                       "given)")
             value = given[key]
+            if (section, key) in _CHOICES:
+                sec[key] = float(_CHOICES[section, key].index(value))
+                continue
             base, suffix = split_suffix(key, _CONVERTED)
             scale = factor(suffix) if suffix else 1.0
             sec[base] = value * scale if scale != 1.0 else value

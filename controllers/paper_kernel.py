@@ -108,16 +108,30 @@ GAINS = Layout("paper-pilot gains", (
     Field("trim_blend"),  # min(1, dt / longitudinal.trim_time_constant)
     _gain("lo_ground_tilt_gain", "longitudinal", "ground_tilt_thrust_gain"),
     _gain("lo_ground_tilt_max", "longitudinal", "ground_disc_tilt_max"),
+    _gain("lo_ground_technique", "longitudinal", "ground_technique"),
 ), prefix="G_", size_const="N_PARAMS")
 """The pilot's parameter array ``params``: the gains file's values (each field's ``meta["key"]``
 is its ``(section, key)`` there) and three derived from the run (no key)."""
 globals().update(GAINS.constants())
 
+_FEEDBACK_GAINS = tuple(GAINS.offset(name) for name in (
+    "co_nr_gain", "co_wow_gain", "lo_rod_gain", "la_drift_kd", "la_ground_offset_kp",
+    "la_ground_drift_kd", "rj_climb_gain"))
+"""The gains that multiply a feedback error outside the PIDs: ``pilot.gain_scale`` (the
+paper's Table 1: "all the gains were decreased/increased simultaneously") scales them with the
+PIDs' (:func:`build`); the wheel-height schedule acts on the PIDs only. Limits, targets,
+time constants and the feed-forward couplings are not gains and are not scaled."""
+
+TECHNIQUE_TRACK_V_LO, TECHNIQUE_FIXED_TILT = 0.0, 1.0
+"""``longitudinal.ground_technique``: the gains file's choice by its index in
+:data:`controllers.gains.GROUND_TECHNIQUES` (``track_v_lo``, ``fixed_tilt``)."""
+
 _PARAM_KEYS = tuple((GAINS.offset(f.name), *f.meta["key"]) for f in GAINS.fields
                     if "key" in f.meta)
 
 # ------------------------------------------------------------------ state
-PID_NAMES = ("collective", "speed", "ground", "pitch", "roll", "offset", "heading")
+PID_NAMES = ("collective", "speed", "ground", "pitch", "roll", "offset", "heading",
+             "ground_speed")
 N_PIDS = len(PID_NAMES)
 STATE = Layout("paper-pilot state", (
     "airborne", "landed",     # flags (0/1)
@@ -176,6 +190,7 @@ def paper_reset(g, s, obs, cmd, ctl):
     pid_reset(s, B_SPEED, 0.0, 0.0, 0.0)
     pid_reset(s, B_PITCH, ctl[K_LONGITUDINAL], 0.0, 0.0)
     pid_reset(s, B_GROUND, ctl[K_LONGITUDINAL], 0.0, 0.0)
+    pid_reset(s, B_GROUND_SPEED, 0.0, 0.0, 0.0)
     s[S_AIRBORNE] = 0.0 if obs[O_ON_GROUND] > 0.5 else 1.0
     s[S_LANDED] = 0.0
     ctl[K_BRAKE] = 0.0
@@ -286,12 +301,19 @@ def paper_step(g, s, obs, cmd, ctl):
         lon = pid_step(s, B_PITCH, obs[O_PITCH_RATE] - q_cmd, False, 0.0)
     elif on_ground and phase == PH_GROUND_ROLL:
         # on the runway the gear holds the attitude: the pilot pushes the stick forward to
-        # hold the disc at a forward tilt, moving it further as the speed grows to cancel the
-        # tip-back of the flapping ([PAPER] V, Fig. 5c); PI on the tilt error
+        # tilt the disc forward, moving it further as the speed grows to cancel the tip-back
+        # of the flapping ([PAPER] V, Fig. 5c); PI on the tilt error. The tilt flown: tracking
+        # V_LO ([PAPER] IV: the longitudinal reference is V_LO in the ground roll), a PI on
+        # the speed error whose integral pushes the disc further as the roll goes on and whose
+        # proportional part eases it as V_LO nears; or a fixed tilt (the other technique).
         if s[S_AIRBORNE] != 0.0:  # touched down again: bumpless hand-back
             s[S_AIRBORNE] = 0.0
             pid_reset(s, B_GROUND, s[B_PITCH + P_OUT], 0.0, 0.0)
-        tilt = g[G_LO_GROUND_TILT]
+        if g[G_LO_GROUND_TECHNIQUE] == TECHNIQUE_TRACK_V_LO:
+            tilt = pid_step(s, B_GROUND_SPEED, cmd[C_LIFTOFF_SPEED] - obs[O_AIRSPEED], False,
+                            0.0)
+        else:
+            tilt = g[G_LO_GROUND_TILT]
         wow_error = g[G_CO_WOW_GAIN] * (obs[O_WEIGHT_ON_WHEELS] - g[G_CO_WOW_MIN])
         if wow_error < cmd[C_TORQUE] - obs[O_TORQUE] + nr_term and obs[O_TORQUE] > 0.0:
             # light aircraft: the thrust held back goes into a further forward tilt
@@ -389,6 +411,9 @@ def design(gains, dt):
         PID(dt, la["roll_kp"], la["roll_ki"], la["roll_kd"], la["min"], la["max"]),
         PID(dt, la["offset_kp"], la["offset_ki"], 0.0, -la["roll_limit"], la["roll_limit"]),
         PID(dt, di["heading_kp"], di["heading_ki"], di["heading_kd"], di["min"], di["max"]),
+        # the ground roll tracking V_LO: speed error -> disc tilt, never aft of the vertical
+        PID(dt, lo["ground_speed_kp"], lo["ground_speed_ki"], 0.0, 0.0,
+            lo["ground_disc_tilt_max"]),
     )
     return pids, filters, LowPass(dt, 0.5)
 
@@ -404,6 +429,8 @@ def build(gains, dt: float, gain_scale: float) -> tuple[np.ndarray, np.ndarray]:
         gp[index] = gains[section][key]
     gp[G_DT] = dt
     gp[G_GAIN_SCALE] = gain_scale
+    for index in _FEEDBACK_GAINS:   # the feedback gains outside the PIDs scale with them
+        gp[index] *= gain_scale
     gp[G_TRIM_BLEND] = min(1.0, dt / gains["longitudinal"]["trim_time_constant"])
     size = filters[0].state.shape[0]       # the four are built alike: the same delay
     gs = np.zeros(FILTER0 + 4 * size)

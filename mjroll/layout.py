@@ -426,6 +426,7 @@ PLAN = Layout("takeoff plan", (
     "kind", "ground_roll_torque", "takeoff_torque", "oei_torque", "liftoff_speed", "toss",
     "v_y", Field("cdp_height", const="PL_CDP"), "end_height", "failure_at", "failure_value",
     Field("recognition_time", const="PL_RECOGNITION"), "hold_after_end", "liftoff_height",
+    "toss_margin", "speed_tolerance",
 ), prefix="PL_", size_const="N_PLAN")
 """The :class:`mjroll.phases.TakeoffPlan` (SI); ``cdp_height`` NaN when there is none."""
 

@@ -36,9 +36,10 @@ from ``x[0]`` [m].
   lowest other wheel (``"tail"`` or ``"nose"``) if a wheel that is not ``main`` is strictly the
   lowest there, else ``"main"``.
 - **continued-takeoff (CTO) end point**: after the lowest point, the first instant with
-  ``h_min >= end_height`` (35 ft by default), ``tas >= toss`` and ``climb_rate > 0``. If the
+  ``h_min >= end_height`` (35 ft by default), at TOSS (``tas >= toss - speed_tolerance``:
+  one tolerance here, in ``toss_reached`` and in the hold) and ``climb_rate > 0``. If the
   path after the failure never goes below ``end_height``, it is instead the first instant from
-  the failure on with ``tas >= toss`` and ``climb_rate > 0`` [PAPER sec. V, Fig. 6 discussion;
+  the failure on at TOSS with ``climb_rate > 0`` [PAPER sec. V, Fig. 6 discussion;
   FAR 29.61].
 - **all-engines takeoff point** (``kind="all_engines_takeoff"``): the first instant with
   ``h_min >= end_height`` (50 ft by default) [PAPER sec. IV].
@@ -66,7 +67,7 @@ FAR 29 checks (``checks``)
 - ``floor_ok``: lowest point after the failure ``>= floor_height`` (15 ft); applies only when
   the failure happened above ``floor_height`` (FAR 29.59(c): no descent below 15 ft when the
   decision point is above 15 ft), else True.
-- ``toss_reached``: ``tas >= toss`` on some sample from the failure on.
+- ``toss_reached``: ``tas >= toss - speed_tolerance`` on some sample from the failure on.
 - ``cto_reached``: the end point of the procedure was reached (the CTO end point for a
   continued takeoff, the 50 ft takeoff point for an all-engines takeoff).
 - ``end_held``: the hold after the end point (above).
@@ -107,10 +108,13 @@ OUTCOME_HINTS = (
     "contingency_exceeded",
 )
 FINAL_CLIMB_WINDOW = 2.0         # [s] window for final_climb_rate (the end of the run)
-SPEED_TOLERANCE = 1.0 * KT
-"""[m/s] how far the airspeed may sag below TOSS during the hold after the end point and still
-"maintain" TOSS (FAR 29.61): a pilot holds an airspeed to about 1 kt; well inside the
-airspeed-system error FAR 29.1323 allows (3 % or 5 kt). mjroll's choice, stated before use."""
+SPEED_TOLERANCE = 0.5 * KT
+"""[m/s] default of ``procedure.speed_tolerance_kt``: how far below TOSS the airspeed may be
+and still be "at TOSS", at the end point and all through the hold after it (FAR 29.61:
+"attains and maintains at least V_TOSS"). One tolerance for both: the pilot flies TOSS plus
+``procedure.toss_margin_kt`` (0.5 kt), so the tolerance only absorbs the last creep of the
+speed toward its target from below, not a shortfall; well inside the airspeed-system error
+FAR 29.1323 allows (3 % or 5 kt). mjroll's choice, stated before use."""
 HOLD_TIME = 10.0
 """[s] default length of the hold after the end point (mjroll choice; FAR 29.61 gives none)."""
 
@@ -277,7 +281,8 @@ def takeoff_metrics(
     liftoff_height : float
         Wheel height that defines liftoff [m] (1 ft).
     speed_tolerance : float
-        [m/s] sag below TOSS allowed in the hold (:data:`SPEED_TOLERANCE`).
+        [m/s] how far below TOSS is still at TOSS, at the end point and in the hold
+        (:data:`SPEED_TOLERANCE`).
 
     Returns
     -------
@@ -389,10 +394,12 @@ def takeoff_metrics(
         out["min_climb_rate"] = float(np.min(climb[fail_index:]))
         if continued:
             if h_min[low] < end_height:
-                conds = all_wheels_at_least(end_height) + [(tas, toss, False), (climb, 0.0, True)]
+                conds = all_wheels_at_least(end_height) + [(tas, toss - speed_tolerance, False),
+                                                        (climb, 0.0, True)]
                 cto = _first_crossing(time, x, conds, low)
             else:
-                cto = _first_crossing(time, x, [(tas, toss, False), (climb, 0.0, True)],
+                cto = _first_crossing(time, x, [(tas, toss - speed_tolerance, False),
+                                                 (climb, 0.0, True)],
                                       fail_index)
             if cto is not None:
                 out["cto_distance"], out["cto_time"] = cto.distance, cto.time
@@ -470,7 +477,7 @@ def takeoff_metrics(
         h_fail = out["engine_failure_height"]
         floor_applies = h_fail is not None and h_fail > floor_height
         floor_ok = not (floor_applies and min_h is not None and min_h < floor_height)
-        toss_reached = fail_index is not None and bool(np.any(tas[fail_index:] >= toss))
+        toss_reached = fail_index is not None and bool(np.any(tas[fail_index:] >= toss - speed_tolerance))
         cto_reached = out["cto_distance"] is not None
         contingency_ok = cto_reached and out["failure_to_end_time"] <= contingency_limit
     else:

@@ -18,11 +18,12 @@ Phases ([PAPER] section IV, Fig. 4) say what the pilot is flying; events say wha
     :data:`STOPPED_SPEED` on the runway); the run goes on for :data:`STOP_HOLD` seconds.
 ``oei``
     One engine inoperative, after the pilot has recognised the failure: torque reference
-    P_OEI; the speed reference is TOSS if V_CDP < TOSS, otherwise a moderate acceleration to
-    V_Y. The continued takeoff ends at the end point (event ``end``): after the lowest point of
-    the path, all wheels at or above ``end_height`` (35 ft) with TAS >= TOSS and climbing; if
-    the path never went below ``end_height`` after the failure, the first instant with
-    TAS >= TOSS and a positive climb rate. The run goes on for ``hold_after_end`` seconds, over
+    P_OEI; the speed reference is TOSS + ``toss_margin`` if V_CDP < TOSS, otherwise a
+    moderate acceleration to V_Y. The continued takeoff ends at the end point (event ``end``):
+    after the lowest point of the path, all wheels at or above ``end_height`` (35 ft) at TOSS
+    and climbing; if the path never went below ``end_height`` after the failure, the first
+    instant at TOSS with a positive climb rate. "At TOSS" is TAS >= TOSS - ``speed_tolerance``
+    here, in the metrics' end point and in the hold after it: one tolerance. The run goes on for ``hold_after_end`` seconds, over
     which FAR 29.61's "attains and remains ... attains and maintains ... positive rate of
     climb" is checked (:mod:`mjroll.metrics`), and then stops.
 
@@ -116,6 +117,9 @@ class TakeoffPlan:
     #                               by mjroll.metrics (mjroll choice, long enough for the
     #                               climb to settle)
     liftoff_height: float = 1.0 * units.FT  # [PAPER] nomenclature: X_LO at a 1-ft wheel height
+    toss_margin: float = 0.5 * units.KT     # [m/s] V_CDP < TOSS: the pilot flies TOSS + this
+    speed_tolerance: float = 0.5 * units.KT  # [m/s] "at TOSS" at the end point and in the hold
+    #                                          means TAS >= TOSS - this
 
     @property
     def has_failure(self) -> bool:
@@ -199,7 +203,7 @@ def set_phase(plan, ps, cmd, phase):
         cmd[C_OEI] = 1.0
         cmd[C_TORQUE] = plan[PL_OEI_TORQUE]
         if v_lo < toss:
-            cmd[C_SPEED] = toss
+            cmd[C_SPEED] = toss + plan[PL_TOSS_MARGIN]
         else:
             v_y = plan[PL_V_Y]
             cmd[C_SPEED] = v_y if v_y > v_lo else v_lo
@@ -296,7 +300,7 @@ def phases_update(plan, ps, obs, cmd):
             if h < ps[PS_MIN_HEIGHT]:
                 ps[PS_MIN_HEIGHT] = h
         if phase == PH_OEI and not aeo:
-            fast = obs[O_TAS] >= plan[PL_TOSS]
+            fast = obs[O_TAS] >= plan[PL_TOSS] - plan[PL_SPEED_TOLERANCE]
             climbing = obs[O_CLIMB_RATE] > 0.0
             if ps[PS_MIN_HEIGHT] < end:
                 if fast and climbing and h >= end and lifted:

@@ -31,7 +31,7 @@ import numpy as np
 
 from mjroll import units
 from mjroll.flight import Flight
-from mjroll.metrics import rejected_takeoff_metrics, takeoff_metrics
+from mjroll.metrics import SPEED_TOLERANCE, rejected_takeoff_metrics, takeoff_metrics
 from mjroll.phases import (
     KIND_ALL_ENGINES, KIND_CATEGORY_A, KIND_CONTINUED, TakeoffPhases, TakeoffPlan,
 )
@@ -275,7 +275,10 @@ class Takeoff(Procedure):
             v_y=v_y if math.isfinite(v_y) else max(toss, proc.liftoff_speed),
             cdp_height=proc.cdp_height, end_height=proc.end_height,
             failure_at=failure.at, failure_value=failure.value,
-            recognition_time=failure.recognition_time if failure.at != "none" else 0.0)
+            recognition_time=failure.recognition_time if failure.at != "none" else 0.0,
+            toss_margin=proc.toss_margin or 0.0,
+            speed_tolerance=(proc.speed_tolerance if proc.speed_tolerance is not None
+                             else SPEED_TOLERANCE))
         self.observation = Observation()
         self.command = Command()
         self.phases = TakeoffPhases(self.plan, self.command)
@@ -358,6 +361,7 @@ class Takeoff(Procedure):
                                wheel_roles={w.name: w.role for w in self.vehicle.wheels},
                                failure=ev.get("engine_failure"), cdp=ev.get("cdp"),
                                end_height=p.end_height, hold_time=p.hold_after_end,
+                               speed_tolerance=p.speed_tolerance,
                                contingency_limit=self.flight.data.engine.oei_contingency_duration)
 
     def end_time(self, m: dict):

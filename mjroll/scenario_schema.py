@@ -307,6 +307,14 @@ SCHEMA: tuple[KeySpec, ...] = (
        dimension="length", unit="ft", low=1, high=400,
        default={"continued_takeoff": 35, "all_engines_takeoff": 50, "category_a_takeoff": 35},
        kinds=TAKEOFF_KINDS),
+    _K("procedure", "toss_margin", "number",
+       "After a failure with V_CDP below TOSS the pilot accelerates to TOSS plus this margin "
+       "(a pilot aims a little above the speed he must reach, not at it).",
+       dimension="speed", unit="kt", low=0, high=10, default=0.5, kinds=CDP_KINDS),
+    _K("procedure", "speed_tolerance", "number",
+       "One tolerance for 'at TOSS': the continued takeoff's end point (35 ft at TOSS, "
+       "climbing) and the FAR 29.61 hold after it count TAS >= TOSS - this as at TOSS.",
+       dimension="speed", unit="kt", low=0, high=2, default=0.5, kinds=CDP_KINDS),
     # engine failure
     _K("engine_failure", "at", "choice",
        "Where one engine fails: at the decision point (cdp), at a time after brake release, "
@@ -477,6 +485,8 @@ class ProcedureConfig:
     cdp_height: float | None = None           # [m] wheel height (continued_takeoff only)
     toss: float | None = None                 # [m/s] true airspeed; None: from the trim
     end_height: float | None = None           # [m] wheel height ending the takeoff
+    toss_margin: float | None = None          # [m/s] flown above TOSS after the failure
+    speed_tolerance: float | None = None      # [m/s] "at TOSS": TAS >= TOSS - this
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,9 @@
 # 100 % (2828 shp). "stick" means blade pitch: collective at 0.75 R, cyclic B1 (> 0 forward)
 # and A1 (> 0 right), tail-rotor collective (> 0 nose left).
 # Every PID gain below is multiplied by the scenario's pilot.gain_scale (Table 1 of the paper)
-# and by the wheel-height schedule from liftoff to the CDP (procedure logic, mjroll.phases).
+# and by the wheel-height schedule from liftoff to the CDP (procedure logic, mjroll.phases);
+# the feedback gains outside the PIDs (rotor_speed_gain, weight_on_wheels_gain, rod_gain,
+# drift_kd, ground_offset_kp, ground_drift_kd, climb_gain) by pilot.gain_scale too.
 
 schedule:
   # gain factors at the CDP: 1 at liftoff, linear in wheel height between ([PAPER] IV gives
@@ -44,9 +46,18 @@ longitudinal:
   speed_jerk: 0.2         # [m/s^3] how smoothly the acceleration is taken off before the target
   oei_accel: 1.8          # recovery acceleration to TOSS after the failure (V_CDP < TOSS)
   vy_accel: 0.15          # moderate acceleration to V_Y (V_CDP >= TOSS), climbing meanwhile
-  # on the runway: the disc held at a forward tilt from the vertical (technique; the one
-  # parameter fitted, to the paper's 2100-ft liftoff at 45 kt) by a PI on the tilt error
-  ground_disc_tilt_deg: 4.9
+  # on the runway ([PAPER] IV-V, Fig. 5c: the reference is V_LO; the stick goes forward, rises
+  # with the speed against the tip-back and eases as V_LO nears): track_v_lo flies the disc
+  # tilt from a PI on the speed error V_LO - V (the integral pushes the disc on as the roll
+  # goes on, the proportional part eases it near V_LO), at most ground_disc_tilt_max_deg;
+  # fixed_tilt holds ground_disc_tilt_deg whatever the speed (the other technique).
+  ground_technique: track_v_lo
+  # The two gains are calibrated (technique) to the paper's 45-kt case: liftoff at 2100 ft
+  # (mjroll 2107) after a roll of about 62 s (the paper's 80.9-s takeoff; mjroll 80.0 s);
+  # Table 1's gain scaling acts on them (x0.9: +2.9 % CTO, x1.1: -2.4 %; paper +1.85/-4.12).
+  ground_speed_kp: 0.0012   # [rad tilt per m/s]
+  ground_speed_ki: 0.00011  # [rad tilt per m]
+  ground_disc_tilt_deg: 4.9 # fixed_tilt: fitted to the paper's 2100-ft liftoff at 45 kt
   # a light aircraft: where the weight on the wheels holds the collective below P_GR, the
   # pilot pushes the disc further forward with the thrust held back (thrust ~ power^(2/3) by
   # momentum theory, linearised: tilt x (1 + gain (P_GR / torque - 1))), up to a limit of
@@ -63,8 +74,14 @@ longitudinal:
   pitch_min_deg: -12.0
   pitch_max_deg: 10.0
   # rate-of-descent feedback after the failure: pull up when sinking faster than the limit
-  rod_limit_fpm: 900.0
-  rod_gain: 0.02          # [rad per m/s] above the limit
+  # ([PAPER] III: it keeps the one-engine recovery "within moderate rates of descent").
+  # Calibrated (technique) to the paper's Fig. 9 below TOSS, with the ground roll above:
+  # the shortest CTO at 38 kt with the CDP near 120 ft (paper: 38 kt, 130 ft) and 30 kt
+  # longer; checked against Fig. 5 (lowest point 33.6 ft at CDP 74 ft, paper 34.4; peak sink
+  # 850 ft/min, paper 900) and Fig. 6 (optimal CDP 75 ft at 45 kt, paper 74). A weaker
+  # limit (900 ft/min, 0.02) let an early liftoff always pay: the CTO fell to 30 kt.
+  rod_limit_fpm: 700.0
+  rod_gain: 0.15          # [rad per m/s] above the limit
   # inner loop: the attitude error closed with this time constant as a pitch-rate command
   # (at most pitch_rate_limit), PI on the pitch-rate error -> longitudinal cyclic
   pitch_time_constant_s: 1.0
