@@ -45,7 +45,7 @@ GAIN_KEYS = {
     "schedule": ("gain_rise", "gain_fall"),
     "biodynamic_filter": ("tau_p_s", "t_lead_s", "t_lag_i_s", "t_lag_n_s"),
     "collective": ("kp", "ki", "kd", "min_deg", "max_deg", "rate_limit_deg_s", "rotor_speed_ref",
-                   "rotor_speed_gain", "weight_on_wheels_min", "weight_on_wheels_gain"),
+                   "rotor_speed_gain", "rotor_speed_warning", "droop_rate_limit_deg_s", "weight_on_wheels_min", "weight_on_wheels_gain"),
     "longitudinal": ("speed_kp", "speed_ki", "climb_accel", "speed_jerk", "oei_accel",
                      "vy_accel", "ground_technique", "ground_speed_kp", "ground_speed_ki",
                      "ground_disc_tilt_deg", "ground_tilt_thrust_gain",

@@ -109,6 +109,8 @@ GAINS = Layout("paper-pilot gains", (
     _gain("lo_ground_tilt_gain", "longitudinal", "ground_tilt_thrust_gain"),
     _gain("lo_ground_tilt_max", "longitudinal", "ground_disc_tilt_max"),
     _gain("lo_ground_technique", "longitudinal", "ground_technique"),
+    _gain("co_droop_rate", "collective", "droop_rate_limit"),
+    _gain("co_nr_warning", "collective", "rotor_speed_warning"),
 ), prefix="G_", size_const="N_PARAMS")
 """The pilot's parameter array ``params``: the gains file's values (each field's ``meta["key"]``
 is its ``(section, key)`` there) and three derived from the run (no key)."""
@@ -222,11 +224,15 @@ def paper_step(g, s, obs, cmd, ctl):
     # integration stops while the hand is rate-limited (no wind-up, small overshoot)
     b = B_COLLECTIVE
     prev = s[b + P_OUT]
-    s[b + P_OMIN] = _max(g[G_CO_MIN], prev - g[G_CO_RATE] * dt)
-    s[b + P_OMAX] = _min(g[G_CO_MAX], prev + g[G_CO_RATE] * dt)
-    # Nr awareness: a drooping rotor (engines at their limit) lowers the collective too
+    # Nr awareness: a drooping rotor (engines at their limit) lowers the collective too, and
+    # below the warning the pilot lowers it briskly (rotor-speed management: down to hold Nr,
+    # then back up with the torque loop once it recovers)
     droop = obs[O_ROTOR_SPEED] - g[G_CO_NR_REF]
     nr_term = g[G_CO_NR_GAIN] * droop if droop < 0.0 else 0.0
+    down_rate = (g[G_CO_DROOP_RATE] if obs[O_ROTOR_SPEED] < g[G_CO_NR_WARNING]
+                 else g[G_CO_RATE])
+    s[b + P_OMIN] = _max(g[G_CO_MIN], prev - down_rate * dt)
+    s[b + P_OMAX] = _min(g[G_CO_MAX], prev + g[G_CO_RATE] * dt)
     error = cmd[C_TORQUE] - obs[O_TORQUE] + nr_term
     rejecting = phase == PH_REJECT
     if rejecting and (on_ground or s[S_LANDED] != 0.0):

@@ -432,6 +432,7 @@ PLAN = Layout("takeoff plan", (
 
 EVENT_RECORD = Layout("event record", (
     "flag", "time", "distance", "height", "airspeed", "ground_speed", "climb_rate",
+    "rotor_speed",
 ), prefix="EVF_", size_const="EV_SIZE")
 """One event in the phase state: flag (1.0 once it happened) and where it happened."""
 

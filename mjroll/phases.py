@@ -82,7 +82,7 @@ STOP_HOLD = 1.0
 class Event:
     """Where and when something happened (SI): time after brake release [s], distance from the
     start [m], lowest-wheel height [m], forward true airspeed [m/s], ground speed [m/s], climb
-    rate [m/s]."""
+    rate [m/s], rotor speed [-]."""
 
     time: float
     distance: float
@@ -90,11 +90,12 @@ class Event:
     airspeed: float
     ground_speed: float
     climb_rate: float = 0.0
+    rotor_speed: float = 1.0   # [-] fraction of 100 % Nr
 
     @classmethod
     def from_observation(cls, obs: Observation) -> "Event":
         return cls(obs.time, obs.x, obs.wheel_height_min, obs.airspeed, obs.ground_speed,
-                   obs.climb_rate)
+                   obs.climb_rate, obs.rotor_speed)
 
 
 @dataclass(frozen=True)
@@ -154,7 +155,7 @@ DECISIONS = (None, "continue", "reject")
 from mjroll._jit import njit, py_func  # noqa: E402
 from mjroll.types import (  # noqa: E402
     C_HOLD, C_LIFTOFF_SPEED, C_OEI, C_PHASE, C_SCHEDULE, C_SPEED, C_TORQUE, C_TOSS, O_AIRSPEED,
-    O_CLIMB_RATE, O_GROUND_SPEED, O_ON_GROUND, O_TAS, O_TIME, O_WHEEL_MIN, O_X, PH_AEO_CLIMB,
+    O_CLIMB_RATE, O_GROUND_SPEED, O_ON_GROUND, O_ROTOR_SPEED, O_TAS, O_TIME, O_WHEEL_MIN, O_X, PH_AEO_CLIMB,
     PH_GROUND_ROLL, PH_OEI, PH_REJECT, PHASE_CODES, command_to_dataclass,
 )
 
@@ -181,6 +182,7 @@ def record_event(ps, k, obs):
     ps[b + EVF_AIRSPEED] = obs[O_AIRSPEED]
     ps[b + EVF_GROUND_SPEED] = obs[O_GROUND_SPEED]
     ps[b + EVF_CLIMB_RATE] = obs[O_CLIMB_RATE]
+    ps[b + EVF_ROTOR_SPEED] = obs[O_ROTOR_SPEED]
 
 
 @njit

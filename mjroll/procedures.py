@@ -335,6 +335,27 @@ class Takeoff(Procedure):
         """True when the takeoff was rejected (a Category A decision); never here."""
         return False
 
+    def rotor_speed_limit(self, ev: dict) -> str:
+        """What limits a ``low_rotor_speed`` run after an engine failure, the aircraft or the
+        technique, from the rotor speed when the pilot recognised the failure: below the floor
+        already, no technique could have saved it (the rotor's energy ran out with the
+        controls held for the recognition time); above it, the pilot's rotor-speed management
+        after recognition did not hold it."""
+        fail, rec = ev.get("engine_failure"), ev.get("recognition")
+        if fail is None:
+            return ""
+        floor = self.min_rotor_speed
+        if rec is None or rec.rotor_speed < floor:
+            at = "" if rec is None else f" ({100 * rec.rotor_speed:.1f} % at recognition)"
+            return (f"; the rotor speed ran out with the controls held for the "
+                    f"{self.plan.recognition_time:g}-s recognition time{at}: the aircraft "
+                    f"limits, not the technique")
+        return (f"; the rotor speed was {100 * rec.rotor_speed:.1f} % when the pilot "
+                f"recognised the failure {self.plan.recognition_time:g} s after it, above the "
+                f"{100 * floor:.0f} % floor: the pilot's response after recognition (his "
+                f"reaction delay, the collective's hand rate) did not stop the droop: the "
+                f"technique limits")
+
     def unreached_reason(self) -> tuple[str, str] | None:
         """``(outcome, reason)`` when the run ended before an event the takeoff needs."""
         ev, p = self.phases.events, self.plan
@@ -488,6 +509,9 @@ class Takeoff(Procedure):
                 reason = "takeoff complete"
             elif status == loop.STATUS_ABORT:
                 self.abort = loop.abort_message(self.cs, self.plan, self.ck)
+                if self.abort[0] == "low_rotor_speed":
+                    self.abort = (self.abort[0],
+                                  self.abort[1] + self.rotor_speed_limit(self.phases.events))
                 reason = self.abort[1]
             elif status == loop.STATUS_CONTACT:
                 if int(li[loop.LI_CONTACT_GEOM]) == crash.tolist().index(veh.kernels().boom_geom):

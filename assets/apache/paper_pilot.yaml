@@ -32,6 +32,11 @@ collective:               # PID on the torque error -> collective pitch
   rate_limit_deg_s: 5.0   # collective travel rate of the pilot's hand
   rotor_speed_ref: 0.995  # [-] Nr below which the pilot lowers the collective further
   rotor_speed_gain: 3.0   # [torque fraction per Nr fraction] of droop below that
+  # rotor-speed management: below the AH-64A's LOW RPM warning (92 % Nr, TM 1-1520-238-10
+  # 5.5.2; dossier grade A) the pilot lowers the collective at this faster hand rate, and
+  # raises it again with the torque loop as Nr recovers (technique, mjroll's choice)
+  rotor_speed_warning: 0.92
+  droop_rate_limit_deg_s: 15.0
   # on the runway before V_LO: keep at least this fraction of the weight on the wheels
   # (technique: "light on the wheels" but rolling; a light aircraft at P_GR would lift off)
   weight_on_wheels_min: 0.15   # [-]
