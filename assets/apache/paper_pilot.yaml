@@ -69,7 +69,12 @@ longitudinal:
   # the stick; without it a lighter aircraft accelerated less and lifted off later
   # (14,000 lb 1888 ft against 17,000 lb 1668 ft at 45 kt). Technique, mjroll's choice.
   ground_tilt_thrust_gain: 0.667
-  ground_disc_tilt_max_deg: 8.0
+  # the furthest forward the pilot tilts the disc on the runway (technique): calibrated to
+  # the paper's Fig. 9 at TOSS (a roll to 61 kt and the climb to 35 ft in about 3500 ft,
+  # mjroll 3585); the roll to 45 kt never reaches it (5.5 deg at most). The aircraft itself
+  # allows far more: the shortest roll to TOSS within P_GR with every tyre on the runway is
+  # mjroll.ground_roll_bound's (README, "Fig. 9 at TOSS").
+  ground_disc_tilt_max_deg: 6.0
   ground_kp: 0.3          # [rad B1 per rad of tilt error]
   ground_ki: 2.0          # [rad B1 per rad s]: the disc follows in ~0.5 s
   # airborne: desired attitude = estimated zero-acceleration attitude - a_des/g, where the
