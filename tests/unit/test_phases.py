@@ -33,7 +33,8 @@ def test_transitions_follow_speed_and_height_not_time():
     assert ph.phase == AEO_CLIMB and cmd.torque == 1.0
     assert not ph.update(_obs(11.0, 46 * KT, 73.9 * FT))
     assert ph.update(_obs(12.0, 46 * KT, 74.0 * FT))     # the engine fails on this step
-    assert ph.phase == OEI and cmd.oei and cmd.torque == 0.61 and cmd.speed == 61 * KT
+    assert ph.phase == OEI and cmd.oei and cmd.torque == 0.61
+    assert cmd.speed == 61.5 * KT    # TOSS + the plan's toss_margin (0.5 kt by default)
     # the events hold the state where they happened
     ev = ph.events
     assert ev["rotation"].time == 10.0 and ev["liftoff"].time == 11.0
@@ -130,7 +131,7 @@ def test_schedule_follows_the_wheel_height_from_liftoff_to_the_cdp():
         assert cmd.schedule == pytest.approx(0.5)
         ph.update(_obs(2, v_lo, 74 * FT))
         assert cmd.schedule == pytest.approx(1.0)
-        assert cmd.speed == (61 * KT if v_lo < 61 * KT else 80 * KT)
+        assert cmd.speed == (61.5 * KT if v_lo < 61 * KT else 80 * KT)  # TOSS + margin
 
 
 def test_schedule_is_continuous_through_an_early_failure():
@@ -152,3 +153,20 @@ def test_all_engines_takeoff_has_no_failure():
     ph.update(_obs(0, 45 * KT, 0.0))
     assert not ph.update(_obs(1, 45 * KT, 200 * FT))
     assert ph.phase == AEO_CLIMB and not cmd.oei and ph.end_time == 1
+
+
+@pytest.mark.parametrize("tolerance_kt, margin_kt", [(0.5, 0.5), (1.0, 2.0), (0.0, 0.0)])
+def test_one_speed_tolerance_for_at_toss(tolerance_kt, margin_kt):
+    """"At TOSS" at the end point is TAS >= TOSS - speed_tolerance: just below it the takeoff
+    goes on, at it the takeoff ends; the pilot is sent to TOSS + toss_margin."""
+    tol, plan = tolerance_kt * KT, _plan(speed_tolerance=tolerance_kt * KT,
+                                         toss_margin=margin_kt * KT)
+    cmd = Command()
+    ph = TakeoffPhases(plan, cmd)
+    for obs in (_obs(0, 45 * KT, 0), _obs(1, 46 * KT, 80 * FT), _obs(2, 55 * KT, 30 * FT, -5)):
+        ph.update(obs)
+    assert cmd.speed == pytest.approx((61 + margin_kt) * KT)
+    ph.update(_obs(3, 61 * KT - tol - 0.01 * KT, 40 * FT, 1.0))
+    assert ph.end_time is None
+    ph.update(_obs(4, 61 * KT - tol, 41 * FT, 1.0))
+    assert ph.end_time == 4
