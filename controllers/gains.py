@@ -48,6 +48,7 @@ GAIN_KEYS = {
                    "rotor_speed_gain", "rotor_speed_warning", "droop_rate_limit_deg_s", "weight_on_wheels_min", "weight_on_wheels_gain"),
     "longitudinal": ("speed_kp", "speed_ki", "climb_accel", "speed_jerk", "oei_accel",
                      "vy_accel", "ground_technique", "ground_speed_kp", "ground_speed_ki",
+                     "ground_speed_tilt_max_deg",
                      "ground_disc_tilt_deg", "ground_tilt_thrust_gain",
                      "ground_disc_tilt_max_deg", "ground_kp", "ground_ki",
                      "trim_time_constant_s", "pitch_rate_limit_deg_s", "pitch_min_deg",
@@ -71,7 +72,7 @@ key must be given: there are no defaults in code."""
 GROUND_TECHNIQUES = ("track_v_lo", "fixed_tilt")
 """``longitudinal.ground_technique``, the one gain that is a name: how the stick flies the
 ground roll. ``track_v_lo``: the paper's, the disc tilt from a PI on the speed error to V_LO
-(``ground_speed_kp``, ``ground_speed_ki``, at most ``ground_disc_tilt_max_deg``);
+(``ground_speed_kp``, ``ground_speed_ki``, at most ``ground_speed_tilt_max_deg``);
 ``fixed_tilt``: the disc held at ``ground_disc_tilt_deg``. Loaded as its index here."""
 _CHOICES = {("longitudinal", "ground_technique"): GROUND_TECHNIQUES}
 

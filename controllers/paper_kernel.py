@@ -419,7 +419,7 @@ def design(gains, dt):
         PID(dt, di["heading_kp"], di["heading_ki"], di["heading_kd"], di["min"], di["max"]),
         # the ground roll tracking V_LO: speed error -> disc tilt, never aft of the vertical
         PID(dt, lo["ground_speed_kp"], lo["ground_speed_ki"], 0.0, 0.0,
-            lo["ground_disc_tilt_max"]),
+            lo["ground_speed_tilt_max"]),
     )
     return pids, filters, LowPass(dt, 0.5)
 

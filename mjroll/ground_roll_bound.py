@@ -11,7 +11,7 @@ so that the output can say whether the aircraft or the technique sets the TOSS b
 The search flies the TOSS-branch continued takeoff (``V_LO = TOSS``, ``H_CDP = 35 ft``) with
 the paper pilot's ``track_v_lo`` ground roll, varying the two things a pilot chooses there:
 
-- ``ground_disc_tilt_max``: the furthest forward the disc goes (the forward force at P_GR is
+- ``ground_speed_tilt_max``: the furthest forward the disc goes (the forward force at P_GR is
   the thrust times the sine of the tilt, so it is what shortens the roll), on a grid up to the
   stick's forward stop;
 - how briskly the stick goes forward and eases as V_LO nears: the speed-error gains
@@ -78,7 +78,8 @@ def _gains_variant(gains_path, tilt, factor, folder) -> str:
     raw = yamlio.read_yaml(Path(gains_path), str(gains_path), ValueError)
     lo = raw["longitudinal"]
     lo["ground_technique"] = "track_v_lo"
-    lo["ground_disc_tilt_max_deg"] = float(tilt)
+    lo["ground_speed_tilt_max_deg"] = float(tilt)
+    lo["ground_disc_tilt_max_deg"] = max(float(tilt), float(lo["ground_disc_tilt_max_deg"]))
     lo["ground_speed_kp"] = float(lo["ground_speed_kp"]) * factor
     lo["ground_speed_ki"] = float(lo["ground_speed_ki"]) * factor
     path = Path(folder) / f"gains_tilt{tilt:g}_x{factor:g}.yaml"

@@ -662,10 +662,18 @@ class CategoryATakeoff(Takeoff):
     kind_code = KIND_CATEGORY_A
     has_engine_failure = True
     complete_outcomes = ("stopped",)
+    no_toss_reason = None
 
     @property
     def rejected(self) -> bool:
         return self.phases.decision == "reject"
+
+    def no_toss_abort(self, speeds):
+        """Flown without a TOSS (a failure recognised before the CDP is rejected, and a reject
+        needs none); a failure continued without one ends ``no_toss``
+        (:meth:`unreached_reason`)."""
+        self.no_toss_reason = speeds.no_toss
+        return None
 
     def unreached_reason(self):
         if self.rejected:
@@ -673,6 +681,12 @@ class CategoryATakeoff(Takeoff):
                 return ("not_stopped", "the rejected takeoff did not come to a stop before "
                         "the run's time limit")
             return None
+        fail = self.phases.events.get("engine_failure")
+        if self.no_toss_reason is not None and fail is not None:
+            return ("no_toss", f"{self.no_toss_reason}; the engine failed at "
+                    f"{fail.height / units.FT:.0f} ft, {fail.airspeed / units.KT:.1f} kt "
+                    f"(t = {fail.time:.2f} s), too late to reject, and a continued takeoff "
+                    f"has no TOSS to reach")
         return super().unreached_reason()
 
     def flown_metrics(self, history, ev):

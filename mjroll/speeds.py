@@ -100,7 +100,7 @@ def takeoff_speeds(procedure, environment, gross_mass: float, oei_torque_availab
     if toss is None:
         toss = speeds.get("toss", math.nan)
         if not math.isfinite(toss):
-            if procedure.kind == "continued_takeoff":
+            if procedure.kind in ("continued_takeoff", "category_a_takeoff"):
                 no_toss = (f"no takeoff safety speed at "
                            f"{gross_mass / units.LB:.0f} lb, "
                            f"{environment.pressure_altitude / units.FT:.0f} ft, "

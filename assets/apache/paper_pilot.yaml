@@ -38,8 +38,10 @@ collective:               # PID on the torque error -> collective pitch
   rotor_speed_warning: 0.92
   droop_rate_limit_deg_s: 15.0
   # on the runway before V_LO: keep at least this fraction of the weight on the wheels
-  # (technique: "light on the wheels" but rolling; a light aircraft at P_GR would lift off)
-  weight_on_wheels_min: 0.15   # [-]
+  # (technique: "light on the wheels" but rolling; a light aircraft at P_GR would lift off).
+  # 0.2: with 0.15 a 12,000-lb aircraft rolling behind the V_LO-tracking stick bounced on its
+  # struts and lifted off at 40 kt, 5 kt early
+  weight_on_wheels_min: 0.2    # [-]
   weight_on_wheels_gain: 1.0   # [torque fraction per unit of weight fraction]
 
 longitudinal:
@@ -54,7 +56,7 @@ longitudinal:
   # on the runway ([PAPER] IV-V, Fig. 5c: the reference is V_LO; the stick goes forward, rises
   # with the speed against the tip-back and eases as V_LO nears): track_v_lo flies the disc
   # tilt from a PI on the speed error V_LO - V (the integral pushes the disc on as the roll
-  # goes on, the proportional part eases it near V_LO), at most ground_disc_tilt_max_deg;
+  # goes on, the proportional part eases it near V_LO), at most ground_speed_tilt_max_deg;
   # fixed_tilt holds ground_disc_tilt_deg whatever the speed (the other technique).
   ground_technique: track_v_lo
   # The two gains are calibrated (technique) to the paper's 45-kt case: liftoff at 2100 ft
@@ -62,19 +64,22 @@ longitudinal:
   # Table 1's gain scaling acts on them (x0.9: +2.9 % CTO, x1.1: -2.4 %; paper +1.85/-4.12).
   ground_speed_kp: 0.0012   # [rad tilt per m/s]
   ground_speed_ki: 0.00011  # [rad tilt per m]
-  ground_disc_tilt_deg: 4.9 # fixed_tilt: fitted to the paper's 2100-ft liftoff at 45 kt
-  # a light aircraft: where the weight on the wheels holds the collective below P_GR, the
-  # pilot pushes the disc further forward with the thrust held back (thrust ~ power^(2/3) by
-  # momentum theory, linearised: tilt x (1 + gain (P_GR / torque - 1))), up to a limit of
-  # the stick; without it a lighter aircraft accelerated less and lifted off later
-  # (14,000 lb 1888 ft against 17,000 lb 1668 ft at 45 kt). Technique, mjroll's choice.
-  ground_tilt_thrust_gain: 0.667
-  # the furthest forward the pilot tilts the disc on the runway (technique): calibrated to
+  # the furthest forward the pilot tilts the disc tracking V_LO (technique): calibrated to
   # the paper's Fig. 9 at TOSS (a roll to 61 kt and the climb to 35 ft in about 3500 ft,
   # mjroll 3585); the roll to 45 kt never reaches it (5.5 deg at most). The aircraft itself
   # allows far more: the shortest roll to TOSS within P_GR with every tyre on the runway is
   # mjroll.ground_roll_bound's (README, "Fig. 9 at TOSS").
-  ground_disc_tilt_max_deg: 6.0
+  ground_speed_tilt_max_deg: 6.0
+  ground_disc_tilt_deg: 4.9 # fixed_tilt: fitted to the paper's 2100-ft liftoff at 45 kt
+  # a light aircraft: where the weight on the wheels holds the collective below P_GR, the
+  # pilot pushes the disc further forward with the power held back (tilt x (1 + gain
+  # (P_GR / torque - 1))), up to a limit of the stick (either technique); without it a lighter
+  # aircraft accelerated less and lifted off later (14,000 lb 1888 ft against 17,000 lb
+  # 1668 ft at 45 kt). Technique, mjroll's: 1.0, the tilt in proportion to the power held
+  # back (0.667, momentum theory's thrust ~ power^(2/3) linearised, left 17,000 lb 5 ft
+  # longer than 19,000 lb behind the V_LO-tracking stick).
+  ground_tilt_thrust_gain: 1.0
+  ground_disc_tilt_max_deg: 8.0
   ground_kp: 0.3          # [rad B1 per rad of tilt error]
   ground_ki: 2.0          # [rad B1 per rad s]: the disc follows in ~0.5 s
   # airborne: desired attitude = estimated zero-acceleration attitude - a_des/g, where the

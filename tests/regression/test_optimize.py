@@ -9,9 +9,9 @@ states what the model does and turns red if that changes.
   and higher need more distance.
 - Fig. 7: at 65 kt the CTO distances for CDP 20, 40 and 60 ft agree within 3 %.
 - Fig. 9: over 30-75 kt the shortest CTO distance is 3500 ft +/- 10 %; there is a minimum
-  below TOSS at 38 +/- 5 kt with the CDP at 130 +/- 30 ft and one at TOSS (CDP 35 ft)
-  within 5 % of it; from 38 to 45 kt the optimal CDP falls and the distance grows by less
-  than 6 %.
+  below TOSS at 38 +/- 5 kt with the CDP at 130 +/- 30 ft, an interior one (33-43 kt, CDP
+  100-160 ft, 30 kt at least 2 % longer: issue 19), and one at TOSS (CDP 35 ft) within 5 % of
+  it; from 38 to 45 kt the optimal CDP falls and the distance grows by less than 6 %.
 
 One optimisation (30-75 kt in 5-kt steps, plus 38 kt and the TOSS of 61 kt, which the
 claims name) is shared by the tests; its wall time is printed (``pytest -s``), not asserted.
@@ -108,36 +108,37 @@ def test_fig7_cdp_has_little_effect_at_65kt(fig9, extra_runs):
 # ------------------------------------------------------------------------------- Fig. 9
 
 
-GROUND_ROLL_NOTE = (
-    "the ground roll is the aircraft's (the disc held at the 4.9-deg forward tilt fitted to "
-    "the 45-kt liftoff at 2100 ft): it accelerates least at high speed, so the distance "
-    "to V_LO, and the CTO distance, grow with V_LO; the paper's Fig. 9 rests on its "
-    "unpublished ground-roll technique")
-
-
-@pytest.mark.xfail(strict=True, reason=(
-    "mjroll: the shortest CTO distance is 2910 ft at 30 kt (CDP 174 ft), the lowest speed "
-    "flown, vs paper 3500 ft +/- 10 %; " + GROUND_ROLL_NOTE))
 def test_fig9_shortest_cto_distance(fig9):
     best = next(o for o in fig9["optimum"] if o["overall"])
     assert best["cto_distance"] == pytest.approx(3500 * FT, rel=0.10)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "mjroll: below TOSS the distance falls all the way to the lowest speed flown, 30 kt "
-    "(CDP 174 ft, 2910 ft; 38 kt: CDP 118 ft, 3117 ft) vs paper a minimum at 38 kt, CDP "
-    "130 ft; " + GROUND_ROLL_NOTE))
 def test_fig9_minimum_below_toss_near_38kt(fig9):
     low = next(o for o in fig9["optimum"] if o["regime"] == "below_toss")
     assert low["liftoff_speed"] == pytest.approx(38 * KT, abs=5 * KT)
     assert low["optimal_cdp_height"] == pytest.approx(130 * FT, abs=30 * FT)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "mjroll: at the TOSS (61 kt, CDP 35 ft) the CTO distance is 4367 ft, 50 % longer than "
-    "the best below TOSS (2910 ft at 30 kt) vs paper two minima of 3500 ft within 5 %; "
-    + GROUND_ROLL_NOTE))
+def test_fig9_below_toss_has_an_interior_minimum(fig9):
+    """Issue 19: below TOSS the CTO has a minimum between 33 and 43 kt with the CDP there
+    between 100 and 160 ft, and the CTO at 30 kt is at least 2 % longer (the paper's Fig. 9a
+    rises again below 38 kt: the one-engine dive, limited in its rate of descent, no longer
+    pays for the height an early liftoff must trade)."""
+    below = [p for p in fig9["details"] if p["liftoff_speed"] < fig9["toss"]
+             and p["status"] == "ok"]
+    best = min(below, key=lambda p: p["cto_distance"])
+    p30 = _point(fig9, 30.0)
+    assert 33 * KT <= best["liftoff_speed"] <= 43 * KT, best["liftoff_speed"] / KT
+    assert 100 * FT <= best["optimal_cdp_height"] <= 160 * FT
+    assert p30["status"] == "ok", p30["notes"]
+    assert p30["cto_distance"] >= 1.02 * best["cto_distance"]
+
+
 def test_fig9_minimum_at_toss_close_to_the_one_below(fig9):
+    """The paper's second minimum: at TOSS, CDP 35 ft, within 5 % of the one below TOSS. With
+    the paper pilot's technique (its furthest forward disc tilt on the runway calibrated to
+    this point); the shortest the aircraft allows is far shorter (mjroll.ground_roll_bound,
+    tests/regression/test_ground_roll_bound.py)."""
     toss = fig9["toss"]
     at = _point(fig9, 61.0)
     assert at["regime"] == "at_or_above_toss" and abs(at["liftoff_speed"] - toss) < 1e-6
@@ -148,10 +149,6 @@ def test_fig9_minimum_at_toss_close_to_the_one_below(fig9):
     assert high["cto_distance"] == pytest.approx(low["cto_distance"], rel=0.05)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "mjroll: from 38 to 45 kt the CDP falls (118 -> 77 ft, as the paper's 130 -> 74 ft) "
-    "but the distance grows by 11 % (3117 -> 3473 ft) vs paper +3 % (< 6 %); "
-    + GROUND_ROLL_NOTE))
 def test_fig9_from_38_to_45kt_cdp_falls_distance_grows_little(fig9):
     p38, p45 = _point(fig9, 38.0), _point(fig9, 45.0)
     assert p38["status"] == "ok", p38["notes"]

@@ -2,13 +2,13 @@
 
 Expected values and where they are in the paper:
 - Fig. 5i text: liftoff distance 2100 ft (all wheels 1 ft up), CDP crossed at 2450 ft.
-- Table 1 "Nominal": continued-takeoff distance 3614 ft, time 80.9 s (not reproduced: a strict
-  xfail with mjroll's number), min wheel height 34.4 ft.
+- Table 1 "Nominal": continued-takeoff distance 3614 ft, time 80.9 s, min wheel height 34.4 ft.
 - Fig. 5g text: the minimum wheel height is set by the tail wheel.
 - Fig. 5h text: +1200 ft/min peak AEO climb, -900 ft/min in the dive, 100 ft/min OEI climb.
 - Figs. 5j-5n text: the aircraft stays well aligned with the centreline (mjroll: < 5 ft).
 - Table 1: gains x0.9 -> distance +1.85 %, x1.1 -> -4.12 %; min wheel height +0.4 / +0.2 ft.
-The tolerances are those of the project's acceptance list (issue 4).
+The tolerances are those of the project's acceptance lists (issues 4 and 19: distances within
+5 %, time within 8 %, lowest point within 4 ft, Table 1's directions by half its magnitudes).
 """
 
 import math
@@ -42,23 +42,22 @@ def test_outcome(nominal):
     assert nominal.outcome == "success", nominal.summary["reason"]
 
 
-@pytest.mark.parametrize("key, paper, rel", [
-    ("liftoff_distance", 2100 * FT, 0.10),
-    ("cdp_distance", 2450 * FT, 0.10),
-    ("cto_distance", 3614 * FT, 0.08),
+@pytest.mark.parametrize("key, paper", [
+    ("liftoff_distance", 2100 * FT),
+    ("cdp_distance", 2450 * FT),
+    ("cto_distance", 3614 * FT),
 ])
-def test_distances(nominal, key, paper, rel):
-    assert nominal.summary[key] == pytest.approx(paper, rel=rel)
+def test_distances(nominal, key, paper):
+    """Issue 19's acceptance: within 5 % of the paper (it was 10 / 10 / 8 % before the ground
+    roll tracked V_LO)."""
+    assert nominal.summary[key] == pytest.approx(paper, rel=0.05)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "mjroll: 70.0 s to the end point, 13 % short of the paper's 80.9 s. The ground roll is "
-    "now the aircraft's (disc tilt held, fitted to the 2100-ft liftoff): it accelerates "
-    "hardest at brake release (0.52 m/s^2, in full ground effect) and least at V_LO "
-    "(0.40 m/s^2: ground effect fades, drag grows), so it lifts off at 53 s; the paper's time "
-    "implies a roll of about 64 s to 2100 ft, an acceleration growing with speed"))
 def test_time(nominal):
-    assert nominal.summary["time"] == pytest.approx(80.9, rel=0.10)
+    """Table 1: 80.9 s from brake release to the end point, within 8 % (issue 19). The
+    ground roll tracking V_LO builds its acceleration up as the roll goes on, as the paper's
+    mean roll speed of about 0.43 V_LO implies."""
+    assert nominal.summary["time"] == pytest.approx(80.9, rel=0.08)
 
 
 def test_lowest_point_after_the_decision_point(nominal):
@@ -150,11 +149,19 @@ def test_phase_sequence_is_driven_by_the_state(nominal):
 
 
 def test_table1_gain_sensitivity(nominal, table1):
+    """Table 1: gains x0.9 lengthen the CTO by 1.85 %, x1.1 shorten it by 4.12 %; mjroll's
+    must move the same ways by at least half as much (issue 19), and not by more than 6 %
+    (the paper: "very little sensitivity"); the lowest point barely moves (paper: 0.4 and
+    0.2 ft)."""
     base = nominal.summary
     low, high = table1[0.9].summary, table1[1.1].summary
-    assert low["cto_distance"] > base["cto_distance"] > high["cto_distance"]
+    up = low["cto_distance"] / base["cto_distance"] - 1.0
+    down = high["cto_distance"] / base["cto_distance"] - 1.0
+    print(f"\nTable 1: x0.9 {100 * up:+.2f} % (paper +1.85 %), x1.1 {100 * down:+.2f} % "
+          f"(paper -4.12 %)")
+    assert 0.5 * 0.0185 <= up < 0.06
+    assert -0.06 < down <= -0.5 * 0.0412
     for s in (low, high):
-        assert abs(s["cto_distance"] / base["cto_distance"] - 1.0) < 0.06
         assert abs(s["min_wheel_height"] - base["min_wheel_height"]) < 2 * FT
 
 
