@@ -91,12 +91,14 @@ longitudinal:
   # rate-of-descent feedback after the failure: pull up when sinking faster than the limit
   # ([PAPER] III: it keeps the one-engine recovery "within moderate rates of descent").
   # Calibrated (technique) to the paper's Fig. 9 below TOSS, with the ground roll above:
-  # the shortest CTO at 38 kt with the CDP near 120 ft (paper: 38 kt, 130 ft) and 30 kt
-  # longer; checked against Fig. 5 (lowest point 33.6 ft at CDP 74 ft, paper 34.4; peak sink
-  # 850 ft/min, paper 900) and Fig. 6 (optimal CDP 75 ft at 45 kt, paper 74). A weaker
-  # limit (900 ft/min, 0.02) let an early liftoff always pay: the CTO fell to 30 kt.
-  rod_limit_fpm: 700.0
-  rod_gain: 0.15          # [rad per m/s] above the limit
+  # the shortest CTO at 38 kt with the CDP at 117 ft (paper: 38 kt, 130 ft) and 30 kt 2.6 %
+  # longer; checked against Fig. 5 (lowest point 34.2 ft at CDP 74 ft, paper 34.4; peak sink
+  # 834 ft/min, paper 900) and Fig. 6 (optimal CDP 75 ft at 45 kt, paper 74). A weaker
+  # limit (900 ft/min, 0.02) let an early liftoff always pay: the CTO fell to 30 kt; a
+  # firmer one (700 ft/min, 0.15) pulled the nose up at 9 deg/s and left a pitch oscillation
+  # of 4 deg/s 6 s after the failure (tests/regression/test_paper_fig5.py: < 3 deg/s).
+  rod_limit_fpm: 600.0
+  rod_gain: 0.09          # [rad per m/s] above the limit
   # inner loop: the attitude error closed with this time constant as a pitch-rate command
   # (at most pitch_rate_limit), PI on the pitch-rate error -> longitudinal cyclic
   pitch_time_constant_s: 1.0
