@@ -74,14 +74,17 @@ def test_climb_rates(nominal):
 
 
 def test_final_climb_is_the_trims_at_toss(nominal):
-    """At the end the aircraft climbs on one engine at TOSS: the 100 ft/min that defines
-    TOSS [PAPER] V (computed by the trim at this weight and atmosphere) within 10 ft/min."""
+    """At the end the aircraft climbs on one engine just above TOSS (the pilot's margin): the
+    trim's climb at that speed (100 ft/min at TOSS defines it, [PAPER] V) within 10 ft/min."""
     from mjroll.trim import Trimmer
 
     s = nominal.summary
     trimmer = Trimmer(s["gross_mass"], 0.0, 288.15)
-    climb = trimmer.climb_rate_at_torque(s["final_speed"], trimmer.oei_torque_pct())
-    assert climb == pytest.approx(100 * FPM, abs=2 * FPM)  # the trim's own TOSS definition
+    oei = trimmer.oei_torque_pct()
+    assert trimmer.climb_rate_at_torque(s["toss"], oei) == pytest.approx(100 * FPM, abs=2 * FPM)
+    # the pilot flies TOSS + 0.5 kt (procedure.toss_margin_kt): the trim's climb there
+    assert s["final_speed"] == pytest.approx(s["toss"] + 0.5 * units.KT, abs=0.5 * units.KT)
+    climb = trimmer.climb_rate_at_torque(s["final_speed"], oei)
     assert s["final_climb_rate"] == pytest.approx(climb, abs=10 * FPM)
 
 
