@@ -1,4 +1,4 @@
-"""The paper's Figs. 6-9 from mjroll runs (PNG, PDF or SVG, labelled in ft and kt).
+"""The paper's Figs. 6-9, and the recognition-time sweep, from mjroll runs (PNG, PDF or SVG, labelled in ft and kt).
 
 [PAPER] = shared/reference/roll_on_takeoff_paper.md, section V.
 
@@ -19,7 +19,12 @@ V_LO and H_CDP overridden; the runs of Figs. 6-8 are distinct (the 65-kt, 20-ft 
 shared by Figs. 7 and 8) and flown on one process pool. A run that ends in a named failure
 is drawn with its outcome in the legend and no CTO mark. Nothing is tuned or smoothed.
 
-Files: ``fig6_cdp_45kt``, ``fig7_cdp_65kt``, ``fig8_liftoff_speed`` and ``fig9_optimum`` with
+Recognition sweep
+    The base scenario's continued takeoff with the recognition time 0-2 s in 0.1-s steps
+    (:func:`recognition_figure`): CTO, lowest height and rotor speed, who limits a failure.
+
+Files: ``fig6_cdp_45kt``, ``fig7_cdp_65kt``, ``fig8_liftoff_speed``, ``fig9_optimum`` and
+``recognition_sweep`` with
 the extension of the format asked for (``--format png|pdf|svg``, default png), each written
 atomically (:mod:`mjroll.outputs`); the output folder is checked before any run starts.
 """
@@ -36,7 +41,8 @@ from mjroll.optimize import (
 )
 from mjroll.plots import FIGURE_FORMATS, plot_optimum, plot_trajectories
 
-__all__ = ["FIGURE_RUNS", "FIG9_SPEEDS_KT", "make_figures", "optimum_from_json"]
+__all__ = ["FIGURE_RUNS", "FIG9_SPEEDS_KT", "make_figures", "optimum_from_json",
+           "recognition_figure"]
 
 FT, KT = units.FT, units.KT
 
@@ -105,7 +111,8 @@ def optimum_from_json(path) -> dict:
 
 
 FIGURE_NAMES = {"fig6": "fig6_cdp_45kt", "fig7": "fig7_cdp_65kt",
-                "fig8": "fig8_liftoff_speed", "fig9": "fig9_optimum"}
+                "fig8": "fig8_liftoff_speed", "fig9": "fig9_optimum",
+                "recognition": "recognition_sweep"}
 """Figure -> file name without its extension."""
 
 
@@ -115,7 +122,7 @@ def _figure_path(out: Path, key: str, fmt: str) -> Path:
 
 def make_figures(out_dir, *, workers=None, base_scenario="paper_fig5", optimum=None,
                  fig9_speeds_kt=FIG9_SPEEDS_KT, progress=False, fmt="png") -> list[Path]:
-    """Write the paper's Figs. 6, 7, 8 and 9 into ``out_dir``.
+    """Write the paper's Figs. 6, 7, 8 and 9 and the recognition sweep into ``out_dir``.
 
     Parameters
     ----------
@@ -140,7 +147,7 @@ def make_figures(out_dir, *, workers=None, base_scenario="paper_fig5", optimum=N
     -------
     list of pathlib.Path
         ``fig6_cdp_45kt.FMT``, ``fig7_cdp_65kt.FMT``, ``fig8_liftoff_speed.FMT``,
-        ``fig9_optimum.FMT``.
+        ``fig9_optimum.FMT``, ``recognition_sweep.FMT``.
 
     Raises
     ------
@@ -175,6 +182,30 @@ def make_figures(out_dir, *, workers=None, base_scenario="paper_fig5", optimum=N
                                          workers=workers, progress=progress)
     paths.append(plot_optimum(optimum["points"], _figure_path(out, "fig9", fmt),
                               toss=optimum.get("toss") or toss))
+    paths.append(recognition_figure(base, _figure_path(out, "recognition", fmt),
+                                    workers=workers))
     return paths
+
+
+def recognition_figure(base, path, *, workers=None):
+    """The recognition-time sweep of the base scenario's continued takeoff, 0-2 s in 0.1-s
+    steps (:func:`mjroll.recognition.recognition_sweep`), drawn at ``path``."""
+    from mjroll import config
+    from mjroll.aircraft_data import load_aircraft_data
+    from mjroll.plots import plot_recognition_sweep
+    from mjroll.recognition import recognition_sweep
+    from mjroll.vehicles import vehicle_spec
+
+    if isinstance(base, (str, os.PathLike)):
+        scenario = config.load_scenario(base)
+    else:
+        scenario, base = base, base.source
+    points = recognition_sweep(base, workers=workers)
+    p, v = scenario.procedure, scenario.vehicle
+    floor = load_aircraft_data(vehicle_spec(v.model).force_data).drive.min_rotor_speed_pct * 0.01
+    title = (f"Recognition time: {v.model}, {v.gross_weight / units.LB:,.0f} lb, "
+             f"V_LO {p.liftoff_speed / KT:g} kt, CDP {p.cdp_height / FT:g} ft, failure at the "
+             f"CDP")
+    return plot_recognition_sweep(points, path, floor=floor, title=title)
 
 

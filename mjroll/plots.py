@@ -21,6 +21,9 @@ plot_exposure
 plot_runway_optimum
     RTO, CTO and required runway, and the optimal CDP, against liftoff speed (Fig. 9 for
     the runway objective).
+plot_recognition_sweep
+    CTO distance, lowest wheel height and rotor speed against the recognition time, the
+    failures marked by who limits them (the aircraft or the technique).
 
 Modules: :mod:`mjroll.plots_takeoff` (the figure toolkit, the takeoff and the power curve) and
 :mod:`mjroll.plots_runs` (the figures that compare runs); this module re-exports them.
@@ -41,11 +44,12 @@ from mjroll.plots_takeoff import (  # noqa: F401 - the public names of mjroll.pl
     plot_power_curve, plot_takeoff,
 )
 from mjroll.plots_runs import (  # noqa: F401 - the public names of mjroll.plots
-    _min_wheel_height, _split_at, _value_at, plot_exposure, plot_optimum, plot_runway_optimum,
-    plot_trajectories, RUNWAY_NOT_POSSIBLE_LABEL, RUNWAY_STATUS_LEGEND,
+    _min_wheel_height, _split_at, _value_at, plot_exposure, plot_optimum,
+    plot_recognition_sweep, plot_runway_optimum, plot_trajectories, RUNWAY_NOT_POSSIBLE_LABEL,
+    RUNWAY_STATUS_LEGEND,
 )
 
 __all__ = [
     "FIGURE_FORMATS", "figure_format", "plot_takeoff", "plot_power_curve", "plot_trajectories",
-    "plot_optimum", "plot_exposure", "plot_runway_optimum",
+    "plot_optimum", "plot_exposure", "plot_runway_optimum", "plot_recognition_sweep",
 ]

@@ -15,7 +15,7 @@ from mjroll.plots_takeoff import (_channel, _finite, _lowest_wheel_height, _new_
 from mjroll.units import FT, KT
 
 __all__ = ["plot_trajectories", "plot_optimum", "plot_exposure", "RUNWAY_STATUS_LEGEND",
-           "RUNWAY_NOT_POSSIBLE_LABEL", "plot_runway_optimum"]
+           "RUNWAY_NOT_POSSIBLE_LABEL", "plot_runway_optimum", "plot_recognition_sweep"]
 
 
 _min_wheel_height = _lowest_wheel_height   # the one lowest-wheel-height reduction
@@ -449,4 +449,76 @@ def plot_runway_optimum(result, out_path, *, dpi=110):
     ax_h.set_title("(b) CDP height of the shortest required runway", loc="left", fontsize=10)
     ax_h.set_ylabel("optimal CDP height [ft]")
     ax_h.set_xlabel("liftoff speed [kt]")
+    return _save(fig, out_path, dpi)
+
+
+def plot_recognition_sweep(points, out_path, *, floor=None, title=None, dpi=110):
+    """Write the recognition-time sweep (:func:`mjroll.recognition.recognition_sweep`): the CTO
+    distance, the lowest wheel height and the lowest rotor speed against the recognition time,
+    the failed runs marked by who limits them (the aircraft or the technique).
+
+    Parameters
+    ----------
+    points : list of dict
+        The sweep's points (SI): ``recognition_time`` [s], ``outcome``, ``cto_distance`` [m],
+        ``min_wheel_height`` [m], ``min_rotor_speed`` [-], ``rotor_speed_at_recognition``
+        [-], ``limited_by``.
+    out_path : str or os.PathLike
+        File to write (``.png``, ``.pdf`` or ``.svg``).
+    floor : float, optional
+        [-] the rotor-speed floor of the vehicle, drawn as a line.
+    title : str, optional
+        The figure's title (the conditions).
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+    """
+    fig = _new_figure((7.0, 8.0))
+    ax_d, ax_h, ax_n = fig.subplots(3, 1, sharex=True)
+    t = np.array([p["recognition_time"] for p in points], dtype=float)
+    ok = np.array([p["outcome"] == "success" for p in points], dtype=bool)
+
+    def values(key, unit):
+        return np.array([np.nan if p.get(key) is None else p[key] / unit for p in points],
+                        dtype=float)
+
+    cto = values("cto_distance", FT)
+    h = values("min_wheel_height", FT)
+    nr = values("min_rotor_speed", 0.01)
+    nr_rec = values("rotor_speed_at_recognition", 0.01)
+    ax_d.plot(t[ok], cto[ok], "o-", color="C0", ms=4, label="success")
+    ax_h.plot(t[ok], h[ok], "o-", color="C0", ms=4)
+    ax_h.axhline(15.0, color="C3", ls=":", lw=0.9)
+    ax_h.annotate("15-ft floor", xy=(0.01, 15.0), xycoords=("axes fraction", "data"),
+                  xytext=(0, 2), textcoords="offset points", fontsize=8, color="C3")
+    ax_n.plot(t, nr, "o-", color="C0", ms=4, label="lowest rotor speed")
+    ax_n.plot(t, nr_rec, "s", mfc="none", color="C2", ms=4, label="at recognition")
+    if floor is not None:
+        ax_n.axhline(100 * floor, color="C3", ls=":", lw=0.9)
+        ax_n.annotate(f"floor {100 * floor:.0f} %", xy=(0.01, 100 * floor),
+                      xycoords=("axes fraction", "data"), xytext=(0, 2),
+                      textcoords="offset points", fontsize=8, color="C3")
+    for who, marker, color in (("aircraft", "x", "C3"), ("technique", "^", "C1")):
+        sel = np.array([p.get("limited_by") == who for p in points], dtype=bool)
+        if sel.any():
+            ax_d.plot(t[sel], np.full(int(sel.sum()), 0.05), marker, color=color, ls="none",
+                      transform=ax_d.get_xaxis_transform(),
+                      label=f"failed: the {who} limits")
+    other = ~ok & np.array([p.get("limited_by") is None for p in points], dtype=bool)
+    if other.any():
+        ax_d.plot(t[other], np.full(int(other.sum()), 0.05), "s", color="0.4", ls="none",
+                  transform=ax_d.get_xaxis_transform(), label="failed: other")
+    for ax, text, label in ((ax_d, "(a) continued-takeoff distance", "CTO [ft]"),
+                            (ax_h, "(b) lowest wheel height after the failure", "height [ft]"),
+                            (ax_n, "(c) rotor speed", "Nr [%]")):
+        ax.grid(True, alpha=0.3)
+        ax.set_title(text, loc="left", fontsize=10)
+        ax.set_ylabel(label)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8, loc="best")
+    ax_n.set_xlabel("recognition time [s]")
+    if title:
+        fig.suptitle(title, fontsize=10)
     return _save(fig, out_path, dpi)

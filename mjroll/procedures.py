@@ -582,6 +582,7 @@ class Takeoff(Procedure):
         if rec is not None:
             out["recognition_height"] = rec.height
             out["recognition_airspeed"] = rec.airspeed
+            out["recognition_rotor_speed"] = rec.rotor_speed
         rot = ev.get("rotation")
         if rot is not None:
             out["rotation_distance"] = rot.distance

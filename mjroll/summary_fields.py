@@ -89,6 +89,7 @@ SUMMARY_FIELDS = (
     ("engine_failure_airspeed", "engine_failure_airspeed_kt", units.KT),
     ("recognition_height", "recognition_height_ft", units.FT),
     ("recognition_airspeed", "recognition_airspeed_kt", units.KT),
+    ("recognition_rotor_speed", "recognition_rotor_speed_pct", 0.01),
     ("failure_to_end_time", "failure_to_end_time_s", 1.0),
     ("min_wheel_height", "min_wheel_height_ft", units.FT),
     ("min_wheel_height_wheel", "min_wheel_height_wheel", None),

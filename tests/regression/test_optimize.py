@@ -183,7 +183,8 @@ def test_figures_from_the_optimisation(fig9, tmp_path):
 
     paths = make_figures(tmp_path, workers=WORKERS, optimum=fig9)
     assert [p.name for p in paths] == ["fig6_cdp_45kt.png", "fig7_cdp_65kt.png",
-                                       "fig8_liftoff_speed.png", "fig9_optimum.png"]
+                                       "fig8_liftoff_speed.png", "fig9_optimum.png",
+                                       "recognition_sweep.png"]
     for p in paths:
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
