@@ -25,7 +25,7 @@ import time
 
 import pytest
 
-from mjroll import optimize, units
+from mjroll import config, optimize, units
 from mjroll.config import builtin_scenario_path
 
 FT, KT = units.FT, units.KT
@@ -108,25 +108,41 @@ def test_fig7_cdp_has_little_effect_at_65kt(fig9, extra_runs):
 # ------------------------------------------------------------------------------- Fig. 9
 
 
+@pytest.fixture(scope="module")
+def v_min():
+    """[m/s] V_MIN of the paper case (the trim's, as the run reports it)."""
+    from mjroll.sim import run
+
+    return run(config.load_scenario(BASE)).summary["v_min"]
+
+
+def _conclusive_below_toss(fig9, v_min):
+    """The ok points of the paper's solid line in Fig. 9: below V_MIN - 3 kt. Between V_MIN -
+    3 kt and TOSS the paper finds the CTO "inconclusive" (the lowest point is hard to
+    identify, and a failure just after liftoff already finds the aircraft near TOSS) and
+    holds it constant; mjroll's CTO there is irregular (README)."""
+    return [p for p in fig9["details"] if p["liftoff_speed"] < v_min - 3 * KT
+            and p["status"] == "ok"]
+
+
 def test_fig9_shortest_cto_distance(fig9):
     best = next(o for o in fig9["optimum"] if o["overall"])
     assert best["cto_distance"] == pytest.approx(3500 * FT, rel=0.10)
 
 
-def test_fig9_minimum_below_toss_near_38kt(fig9):
-    low = next(o for o in fig9["optimum"] if o["regime"] == "below_toss")
+def test_fig9_minimum_below_toss_near_38kt(fig9, v_min):
+    low = min(_conclusive_below_toss(fig9, v_min), key=lambda p: p["cto_distance"])
     assert low["liftoff_speed"] == pytest.approx(38 * KT, abs=5 * KT)
     assert low["optimal_cdp_height"] == pytest.approx(130 * FT, abs=30 * FT)
 
 
-def test_fig9_below_toss_has_an_interior_minimum(fig9):
+def test_fig9_below_toss_has_an_interior_minimum(fig9, v_min):
     """Issue 19: below TOSS the CTO has a minimum between 33 and 43 kt with the CDP there
     between 100 and 160 ft, and the CTO at 30 kt is at least 2 % longer (the paper's Fig. 9a
     rises again below 38 kt: the one-engine dive, limited in its rate of descent, no longer
-    pays for the height an early liftoff must trade)."""
-    below = [p for p in fig9["details"] if p["liftoff_speed"] < fig9["toss"]
-             and p["status"] == "ok"]
-    best = min(below, key=lambda p: p["cto_distance"])
+    pays for the height an early liftoff must trade). Over the paper's solid line, below
+    V_MIN - 3 kt."""
+    best = min(_conclusive_below_toss(fig9, v_min), key=lambda p: p["cto_distance"])
     p30 = _point(fig9, 30.0)
     assert 33 * KT <= best["liftoff_speed"] <= 43 * KT, best["liftoff_speed"] / KT
     assert 100 * FT <= best["optimal_cdp_height"] <= 160 * FT
@@ -134,18 +150,18 @@ def test_fig9_below_toss_has_an_interior_minimum(fig9):
     assert p30["cto_distance"] >= 1.02 * best["cto_distance"]
 
 
-def test_fig9_minimum_at_toss_close_to_the_one_below(fig9):
+def test_fig9_minimum_at_toss_close_to_the_one_below(fig9, v_min):
     """The paper's second minimum: at TOSS, CDP 35 ft, within 5 % of the one below TOSS. With
     the paper pilot's technique (its furthest forward disc tilt on the runway calibrated to
     this point); the shortest the aircraft allows is far shorter (mjroll.ground_roll_bound,
     tests/regression/test_ground_roll_bound.py)."""
     toss = fig9["toss"]
-    at = _point(fig9, 61.0)
-    assert at["regime"] == "at_or_above_toss" and abs(at["liftoff_speed"] - toss) < 1e-6
+    at = next(p for p in fig9["details"] if abs(p["liftoff_speed"] - toss) < 1e-6)
+    assert at["regime"] == "at_or_above_toss"
     assert at["status"] == "ok" and at["optimal_cdp_height"] == pytest.approx(35 * FT)
     high = next(o for o in fig9["optimum"] if o["regime"] == "at_or_above_toss")
     assert high["liftoff_speed"] == pytest.approx(toss)
-    low = next(o for o in fig9["optimum"] if o["regime"] == "below_toss")
+    low = min(_conclusive_below_toss(fig9, v_min), key=lambda p: p["cto_distance"])
     assert high["cto_distance"] == pytest.approx(low["cto_distance"], rel=0.05)
 
 

@@ -29,10 +29,11 @@ def _run(*overrides):
     return run(load_scenario(builtin_scenario_path("paper_fig5"), overrides=list(overrides)))
 
 
-def _first_35ft_pass_at_toss(result, tolerance=0.5 * KT):
-    """[m] brute force: from the lowest point after the failure on, the first recorded sample
-    with every wheel at or above 35 ft and TAS >= TOSS - tolerance; None if the path never
-    went below 35 ft (then the end point is not a 35-ft pass)."""
+def _end_by_brute_force(result, tolerance=0.5 * KT):
+    """[m] brute force over the recorded samples: from the lowest point after the failure on,
+    the first sample with every wheel at or above 35 ft and TAS >= TOSS - tolerance (and
+    climbing); if the path never went below 35 ft, the first sample from the failure on at
+    TOSS - tolerance or above and climbing (FAR 29.61 / [PAPER] V, the Fig. 6 discussion)."""
     h, s = result.history, result.summary
     t = h["time"] - h["time"][0]
     x = h["x"] - h["x"][0]
@@ -40,27 +41,29 @@ def _first_35ft_pass_at_toss(result, tolerance=0.5 * KT):
     low = np.minimum.reduce([h[k] for k in wheels])
     k0 = int(np.searchsorted(t, s["engine_failure_time"]))
     lowest = k0 + int(np.argmin(low[k0:]))
-    if low[lowest] >= 35 * FT:
-        return None
-    ok = (low >= 35 * FT) & (h["tas"] >= s["toss"] - tolerance)
-    ok[:lowest] = False
+    ok = (h["tas"] >= s["toss"] - tolerance) & (h["climb_rate"] > 0.0)
+    if low[lowest] < 35 * FT:
+        ok &= low >= 35 * FT
+        ok[:lowest] = False
+    else:
+        ok[:k0] = False
     i = int(np.argmax(ok))
-    return float(x[i]) if ok[i] else None
+    assert ok[i], "no end point in the record"
+    return float(x[i]), bool(low[lowest] < 35 * FT)
 
 
-@pytest.mark.parametrize("recognition_s", [0.5, 1.0])
-@pytest.mark.parametrize("cdp_ft", [74, 100, 130])
+@pytest.mark.parametrize("recognition_s, cdp_ft", [
+    (0.0, 70), (0.5, 74), (0.5, 80), (1.0, 74), (1.0, 85), (1.0, 95), (1.2, 90)])
 def test_the_end_is_the_first_35ft_pass_at_toss(recognition_s, cdp_ft):
+    """Within 2 % (issue 19) of the brute-force end point; the sample interval (0.02 s, about
+    2 ft) is far inside it."""
     r = _run(f"engine_failure.recognition_time_s={recognition_s}",
              f"procedure.cdp_height_ft={cdp_ft}")
     assert r.outcome == "success", r.summary["reason"]
-    ref = _first_35ft_pass_at_toss(r)
-    if ref is None:
-        assert r.summary["min_wheel_height"] >= 35 * FT
-        pytest.skip("the path stays above 35 ft: the end is TOSS with a climb, no 35-ft pass")
+    ref, dipped = _end_by_brute_force(r)
     cto = r.summary["cto_distance"]
-    print(f"\nrecognition {recognition_s} s, CDP {cdp_ft} ft: CTO {cto / FT:.0f} ft, first "
-          f"35-ft pass at TOSS {ref / FT:.0f} ft")
+    print(f"\nrecognition {recognition_s} s, CDP {cdp_ft} ft: CTO {cto / FT:.0f} ft, brute "
+          f"force {ref / FT:.0f} ft ({'35-ft pass' if dipped else 'above 35 ft throughout'})")
     assert cto == pytest.approx(ref, rel=0.02)
 
 
