@@ -392,3 +392,20 @@ def test_runway_cdp_search_stops_below_where_the_reject_fails(monkeypatch):
     assert res["limited_by"] == "cto" and not res["balanced"], res["notes"]
     assert res["optimal_cdp_height"] / FT == pytest.approx(h_bf, abs=2.0)
     assert res["required_runway"] / FT == pytest.approx(need_bf, rel=0.01)
+
+
+def test_a_failure_continued_without_a_toss_is_no_toss():
+    """At 23,000 lb no speed gives 100 ft/min on one engine: a Category A takeoff still flies
+    (a failure before the CDP is rejected, and a reject needs no TOSS), but a failure at the
+    CDP must be continued and there is nothing to continue to: ``no_toss``, saying where the
+    engine failed, never a success (it flew to the time limit and said success, seen in the
+    random envelope once the dive was limited)."""
+    from mjroll.config import builtin_scenario_path, load_scenario
+    from mjroll.sim import run
+
+    r = run(load_scenario(builtin_scenario_path("category_a"),
+                          overrides=["vehicle.gross_weight_lb=23000", "stop.max_time_s=100"]))
+    assert r.outcome == "no_toss", r.summary["reason"]
+    assert "no takeoff safety speed" in r.summary["reason"]
+    assert "the engine failed at" in r.summary["reason"]
+    assert r.summary.get("cto_distance") is None

@@ -69,7 +69,7 @@ def test_the_wingless_apache_validates_and_flies(env, capsys):
     assert cli.main(["validate", str(scenario)]) == 0, capsys.readouterr().err
     out = env / "out"
     code = cli.main(["run", str(scenario), "--quiet", "--out", str(out),
-                     "--set", "stop.max_time_s=30", "--set", "procedure.liftoff_speed_kt=20",
+                     "--set", "stop.max_time_s=90", "--set", "procedure.liftoff_speed_kt=20",
                      "--set", "procedure.end_height_ft=10"])
     assert code == 0, capsys.readouterr().err
     summary = json.loads((out / "summary.json").read_text())
@@ -109,7 +109,7 @@ def test_a_three_engine_apache_flies_an_engine_failure_on_its_two_survivors(env,
     out = env / "out3"
     code = cli.main(["run", str(scenario), "--quiet", "--out", str(out),
                      "--set", "engine_failure.at=height", "--set", "engine_failure.height_ft=5",
-                     "--set", "procedure.liftoff_speed_kt=25", "--set", "stop.max_time_s=45"])
+                     "--set", "procedure.liftoff_speed_kt=25", "--set", "stop.max_time_s=100"])
     assert code == 0, capsys.readouterr().err
     summary = json.loads((out / "summary.json").read_text())
     flat = {}

@@ -35,7 +35,7 @@ LAYERS = {
     # the analyses and reports: they only call the simulation
     "executor": 8, "sweep": 8, "figures": 8,
     "runway": 8, "runway_required": 8, "runway_cdp": 8, "optimize": 8, "optimize_report": 8,
-    "ground_roll_bound": 8,
+    "ground_roll_bound": 8, "recognition": 8,
     "render": 8, "render_camera": 8, "render_overlay": 8, "render_scene": 8, "render_writer": 8,
     "plots": 8, "plots_takeoff": 8, "plots_runs": 8,
     "chart": 8, "chart_spec": 8, "chart_search": 8, "chart_run": 8, "chart_report": 8,

@@ -68,9 +68,12 @@ def test_no_toss_stops_a_continued_takeoff_with_the_weight_and_atmosphere():
 def test_a_trim_that_fails_is_the_reason_and_other_kinds_fly_on_without_toss():
     sp, _ = _speeds("continued_takeoff", trims=Trims(fail="trim at 40 kt did not converge"))
     assert sp.no_toss.endswith(": trim at 40 kt did not converge")
-    for kind in ("all_engines_takeoff", "category_a_takeoff"):
-        sp, _ = _speeds(kind, trims=Trims(toss=math.nan))
-        assert sp.toss == math.inf and sp.no_toss is None
+    sp, _ = _speeds("all_engines_takeoff", trims=Trims(toss=math.nan))
+    assert sp.toss == math.inf and sp.no_toss is None
+    # a Category A takeoff flies (a reject needs no TOSS) and keeps the reason for a failure
+    # it must continue (mjroll.procedures.CategoryATakeoff: outcome no_toss)
+    sp, _ = _speeds("category_a_takeoff", trims=Trims(toss=math.nan))
+    assert sp.toss == math.inf and sp.no_toss.startswith("no takeoff safety speed")
 
 
 def test_toss_match_is_a_hundredth_of_a_knot():
