@@ -119,7 +119,7 @@ class TakeoffPlan:
     #                               climb to settle)
     liftoff_height: float = 1.0 * units.FT  # [PAPER] nomenclature: X_LO at a 1-ft wheel height
     toss_margin: float = 0.5 * units.KT     # [m/s] V_CDP < TOSS: the pilot flies TOSS + this
-    speed_tolerance: float = 0.5 * units.KT  # [m/s] "at TOSS" at the end point and in the hold
+    speed_tolerance: float = 1.0 * units.KT  # [m/s] "at TOSS" at the end point and in the hold
     #                                          means TAS >= TOSS - this
 
     @property

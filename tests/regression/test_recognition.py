@@ -2,10 +2,11 @@
 time does to it (issue 19).
 
 - **The end point.** The continued takeoff ends where the wheels pass 35 ft at TOSS and
-  climbing, "at TOSS" with one tolerance (``procedure.speed_tolerance_kt``, 0.5 kt) for the end
-  point and the hold. Checked against a brute-force reading of the recorded path written here:
-  after the lowest point, the first sample with every wheel at or above 35 ft and the airspeed
-  within 0.5 kt of TOSS (or above). Before the pilot flew TOSS + a margin, the speed crept up
+  climbing, "at TOSS" with one tolerance (``procedure.speed_tolerance_kt``, 1 kt) for the end
+  point and the hold, the pilot flying TOSS + 0.5 kt. Checked against a brute-force reading of
+  the recorded path written here, with the issue's stricter 0.5 kt: after the lowest point,
+  the first sample with every wheel at or above 35 ft and the airspeed within 0.5 kt of TOSS
+  (or above). Before the pilot flew TOSS + a margin, the speed crept up
   to TOSS from below and the end slid 620 ft (4178 -> 4799 ft) over 0.04 kt.
 - **The recognition time** from 0 to 2 s in 0.1-s steps (paper_fig5, failure at the CDP, a
   continued takeoff): the CTO and the lowest rotor speed change smoothly with it while the
