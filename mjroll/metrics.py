@@ -108,15 +108,16 @@ OUTCOME_HINTS = (
     "contingency_exceeded",
 )
 FINAL_CLIMB_WINDOW = 2.0         # [s] window for final_climb_rate (the end of the run)
-SPEED_TOLERANCE = 1.0 * KT
+SPEED_TOLERANCE = 0.5 * KT
 """[m/s] default of ``procedure.speed_tolerance_kt``: how far below TOSS the airspeed may be
 and still be "at TOSS", at the end point and all through the hold after it (FAR 29.61:
-"attains and maintains at least V_TOSS"). One tolerance for both: a pilot holds an airspeed
-to about 1 kt, and flies TOSS plus ``procedure.toss_margin_kt`` (0.5 kt), so the tolerance
-absorbs the last creep of the speed toward its target and the sag of the failure transient,
-not a shortfall; well inside the airspeed-system error FAR 29.1323 allows (3 % or 5 kt).
-With 0.5 kt the hold failed a liftoff at TOSS whose airspeed sagged 0.53 kt below TOSS after
-a failure in the climb (``mjroll optimize --objective runway``). mjroll's choice, stated
+"attains and maintains at least V_TOSS"). One tolerance for both: the pilot flies TOSS plus
+``procedure.toss_margin_kt`` (0.5 kt) and never lets the airspeed stay below that after the
+failure, so the tolerance only absorbs the last creep of the speed toward its target and the
+sag of the failure transient, not a shortfall; well inside the airspeed-system error FAR
+29.1323 allows (3 % or 5 kt). 1 kt was tried: a liftoff 2 kt below TOSS then "ended" at the
+failure itself (the climb of the all-engines path still positive, the airspeed already within
+1 kt of TOSS), and the hold failed while the pilot accelerated on. mjroll's choice, stated
 before use."""
 HOLD_TIME = 10.0
 """[s] default length of the hold after the end point (mjroll choice; FAR 29.61 gives none)."""

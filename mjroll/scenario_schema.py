@@ -314,7 +314,7 @@ SCHEMA: tuple[KeySpec, ...] = (
     _K("procedure", "speed_tolerance", "number",
        "One tolerance for 'at TOSS': the continued takeoff's end point (35 ft at TOSS, "
        "climbing) and the FAR 29.61 hold after it count TAS >= TOSS - this as at TOSS.",
-       dimension="speed", unit="kt", low=0, high=2, default=1.0, kinds=CDP_KINDS),
+       dimension="speed", unit="kt", low=0, high=2, default=0.5, kinds=CDP_KINDS),
     # engine failure
     _K("engine_failure", "at", "choice",
        "Where one engine fails: at the decision point (cdp), at a time after brake release, "

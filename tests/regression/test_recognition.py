@@ -2,9 +2,9 @@
 time does to it (issue 19).
 
 - **The end point.** The continued takeoff ends where the wheels pass 35 ft at TOSS and
-  climbing, "at TOSS" with one tolerance (``procedure.speed_tolerance_kt``, 1 kt) for the end
+  climbing, "at TOSS" with one tolerance (``procedure.speed_tolerance_kt``, 0.5 kt) for the end
   point and the hold, the pilot flying TOSS + 0.5 kt. Checked against a brute-force reading of
-  the recorded path written here, with the issue's stricter 0.5 kt: after the lowest point,
+  the recorded path written here, with the issue's 0.5 kt: after the lowest point,
   the first sample with every wheel at or above 35 ft and the airspeed within 0.5 kt of TOSS
   (or above). Before the pilot flew TOSS + a margin, the speed crept up
   to TOSS from below and the end slid 620 ft (4178 -> 4799 ft) over 0.04 kt.
