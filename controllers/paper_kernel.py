@@ -38,8 +38,7 @@ import numpy as np
 
 from mjroll._jit import JIT_ENABLED, PILOT_SIGNATURE, carray, cfunc, njit
 from mjroll.types import (
-    C_LIFTOFF_SPEED, C_OEI, C_PHASE, C_SCHEDULE, C_SPEED, C_SPEED_MIN, C_TORQUE, C_TOSS,
-    K_BRAKE,
+    C_LIFTOFF_SPEED, C_OEI, C_PHASE, C_SCHEDULE, C_SPEED, C_TORQUE, C_TOSS, K_BRAKE,
     K_COLLECTIVE, K_LATERAL, K_LONGITUDINAL, K_PEDAL, N_CMD, N_CONTROLS, N_OBS, O_ACCEL,
     O_AIRSPEED, O_CLIMB_RATE, O_DISC_TILT, O_LATERAL_SPEED, O_ON_GROUND, O_PITCH, O_PITCH_RATE,
     O_ROLL, O_ROLL_RATE, O_ROTOR_SPEED, O_TORQUE, O_WEIGHT_ON_WHEELS, O_WHEEL_MIN, O_Y, O_YAW,
@@ -279,11 +278,7 @@ def paper_step(g, s, obs, cmd, ctl):
         if rejecting:
             a_lim = g[G_RJ_DECEL]
         elif cmd[C_OEI] > 0.5:
-            # below TOSS: the brisk recovery acceleration; at or above it the moderate one to
-            # V_Y, unless the failure has cost the airspeed the pilot must keep (TOSS +
-            # margin): that is regained briskly first
-            a_lim = (g[G_LO_OEI_ACCEL] if (cmd[C_LIFTOFF_SPEED] < cmd[C_TOSS]
-                                           or obs[O_AIRSPEED] < cmd[C_SPEED_MIN])
+            a_lim = (g[G_LO_OEI_ACCEL] if cmd[C_LIFTOFF_SPEED] < cmd[C_TOSS]
                      else g[G_LO_VY_ACCEL])
         else:
             a_lim = g[G_LO_CLIMB_ACCEL]

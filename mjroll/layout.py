@@ -229,7 +229,6 @@ OBSERVATION = Layout("observation", (
 
 COMMAND = Layout("command", (
     "phase", "torque", "speed", "speed_rate", "schedule", "oei", "hold", "liftoff_speed", "toss",
-    "speed_min",
 ), prefix="C_", size_const="N_CMD")
 """Command array (``phase`` as its code in :data:`mjroll.types.PHASE_CODES`)."""
 

@@ -112,9 +112,8 @@ SPEED_TOLERANCE = 0.5 * KT
 """[m/s] default of ``procedure.speed_tolerance_kt``: how far below TOSS the airspeed may be
 and still be "at TOSS", at the end point and all through the hold after it (FAR 29.61:
 "attains and maintains at least V_TOSS"). One tolerance for both: the pilot flies TOSS plus
-``procedure.toss_margin_kt`` (0.5 kt) and never lets the airspeed stay below that after the
-failure, so the tolerance only absorbs the last creep of the speed toward its target and the
-sag of the failure transient, not a shortfall; well inside the airspeed-system error FAR
+``procedure.toss_margin_kt`` (0.5 kt), so the tolerance absorbs the last creep of the speed
+toward its target from below, not a shortfall; well inside the airspeed-system error FAR
 29.1323 allows (3 % or 5 kt). 1 kt was tried: a liftoff 2 kt below TOSS then "ended" at the
 failure itself (the climb of the all-engines path still positive, the airspeed already within
 1 kt of TOSS), and the hold failed while the pilot accelerated on. mjroll's choice, stated

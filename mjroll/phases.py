@@ -154,8 +154,7 @@ DECISIONS = (None, "continue", "reject")
 
 from mjroll._jit import njit, py_func  # noqa: E402
 from mjroll.types import (  # noqa: E402
-    C_HOLD, C_LIFTOFF_SPEED, C_OEI, C_PHASE, C_SCHEDULE, C_SPEED, C_SPEED_MIN, C_TORQUE, C_TOSS,
-    O_AIRSPEED,
+    C_HOLD, C_LIFTOFF_SPEED, C_OEI, C_PHASE, C_SCHEDULE, C_SPEED, C_TORQUE, C_TOSS, O_AIRSPEED,
     O_CLIMB_RATE, O_GROUND_SPEED, O_ON_GROUND, O_ROTOR_SPEED, O_TAS, O_TIME, O_WHEEL_MIN, O_X, PH_AEO_CLIMB,
     PH_GROUND_ROLL, PH_OEI, PH_REJECT, PHASE_CODES, command_to_dataclass,
 )
@@ -205,7 +204,6 @@ def set_phase(plan, ps, cmd, phase):
     else:
         cmd[C_OEI] = 1.0
         cmd[C_TORQUE] = plan[PL_OEI_TORQUE]
-        cmd[C_SPEED_MIN] = toss + plan[PL_TOSS_MARGIN]
         if v_lo < toss:
             cmd[C_SPEED] = toss + plan[PL_TOSS_MARGIN]
         else:

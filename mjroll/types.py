@@ -73,8 +73,6 @@ class Command:
     #                                 the pilot while this is True)
     liftoff_speed: float = 0.0      # [m/s]
     toss: float = 0.0               # [m/s]
-    speed_min: float = 0.0          # [m/s] after the failure: the least airspeed the pilot
-    #                                 lets the aircraft fly (TOSS + the procedure's margin)
 
 
 @dataclass(slots=True)
