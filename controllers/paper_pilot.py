@@ -6,18 +6,21 @@ Structure after [PAPER] section III (shared/reference/roll_on_takeoff_paper.md):
   with a hand-rate limit, which keeps the overshoot small. On the runway before V_LO the pilot
   keeps the wheels on the ground: when the weight on the wheels falls to a minimum (a light
   aircraft at P_GR), that error takes over the collective, as a pilot lowers it when the
-  aircraft gets light.
-- **Longitudinal**: on the runway the stick holds the rotor disc at a forward tilt (the
-  paper's technique: pushed forward, more as the speed grows, to cancel the tip-back), so the
-  ground acceleration comes from the aircraft's thrust, drag, friction, weight, wind and slope.
-  Airborne: PI on the forward airspeed -> desired pitch attitude; inner loop on pitch
-  attitude and pitch rate (against over-tipping) -> longitudinal cyclic. The speed reference
-  moves toward the target at a limited acceleration (brisk in the one-engine recovery); a
-  disturbance-compensation term feeds back the error between the
-  reference and the measured acceleration (head/tail wind, runway slope); after the failure
-  a rate-of-descent feedback pulls the nose up when the sink rate exceeds a limit, which
-  keeps the recovery dive moderate. On the runway the attitude is kept close to the attitude
-  at brake release.
+  aircraft gets light. A drooping rotor lowers it too, and below the rotor-speed warning
+  (``collective.rotor_speed_warning``) the hand moves faster (rotor-speed management after a
+  recognised failure: down to hold Nr, back up with the torque loop as it recovers).
+- **Longitudinal**: on the runway the stick tilts the rotor disc forward, tracking V_LO
+  (``ground_technique: track_v_lo``, the paper's: a PI on the speed error sets the tilt, the
+  stick rising with the speed against the tip-back and easing as V_LO nears), or at a fixed
+  tilt (``fixed_tilt``); the ground acceleration then comes from the aircraft's thrust, drag,
+  friction, weight, wind and slope. Airborne: PI on the forward airspeed -> desired pitch
+  attitude; inner loop on pitch attitude and pitch rate (against over-tipping) ->
+  longitudinal cyclic. The speed reference moves toward the target (TOSS + the procedure's
+  margin after a failure below TOSS) at a limited acceleration (brisk in the one-engine
+  recovery); a disturbance-compensation term feeds back the error between the reference and
+  the measured acceleration (head/tail wind, runway slope); after the failure a
+  rate-of-descent feedback pulls the nose up when the sink rate exceeds a limit, which keeps
+  the recovery dive moderate.
 - **Lateral**: offset from the centreline and lateral speed -> desired roll; inner loop on
   roll attitude and rate -> lateral cyclic.
 - **Directional**: zero-heading reference (outer-loop gain on the offset zero, as in the
@@ -33,7 +36,8 @@ Structure after [PAPER] section III (shared/reference/roll_on_takeoff_paper.md):
 - Gains: every PID gain times the global ``gain_scale`` (the paper's Table 1) times the
   wheel-height schedule: the factor goes linearly from 1 at liftoff to ``gain_rise`` (V_LO <
   TOSS) or ``gain_fall`` (V_LO >= TOSS) at the CDP, with the fraction ``command.schedule``
-  from the phase logic ([PAPER] IV).
+  from the phase logic ([PAPER] IV); the feedback gains outside the PIDs times
+  ``gain_scale``.
 
 The law is written once, as numba kernels on packed arrays (:mod:`controllers.paper_kernel`,
 on the blocks of :mod:`controllers.blocks`): the compiled loop calls them compiled, and
