@@ -173,6 +173,15 @@ def _split_at(v, y, v0):
     return vb, yb, va, ya
 
 
+def _finish_panel(ax, title, ylabel):
+    """Grid, a left-aligned panel title, the y label and a legend if anything is labelled."""
+    ax.grid(True, alpha=0.3)
+    ax.set_title(title, loc="left", fontsize=10)
+    ax.set_ylabel(ylabel)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8, loc="best")
+
+
 def plot_optimum(points, out_path, *, toss=None, dpi=110):
     """Write continued-takeoff distance and optimal CDP height against liftoff speed (Fig. 9).
 
@@ -245,11 +254,7 @@ def plot_optimum(points, out_path, *, toss=None, dpi=110):
                         fontsize=8)
         if drawn == 0:
             _not_recorded(ax)
-        ax.grid(True, alpha=0.3)
-        ax.set_title(panel_title, loc="left", fontsize=10)
-        ax.set_ylabel(ylabel)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=8, loc="best")
+        _finish_panel(ax, panel_title, ylabel)
     ax_h.set_xlabel("liftoff speed [kt]")
     return _save(fig, out_path, dpi)
 
@@ -513,11 +518,7 @@ def plot_recognition_sweep(points, out_path, *, floor=None, title=None, dpi=110)
     for ax, text, label in ((ax_d, "(a) continued-takeoff distance", "CTO [ft]"),
                             (ax_h, "(b) lowest wheel height after the failure", "height [ft]"),
                             (ax_n, "(c) rotor speed", "Nr [%]")):
-        ax.grid(True, alpha=0.3)
-        ax.set_title(text, loc="left", fontsize=10)
-        ax.set_ylabel(label)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=8, loc="best")
+        _finish_panel(ax, text, label)
     ax_n.set_xlabel("recognition time [s]")
     if title:
         fig.suptitle(title, fontsize=10)

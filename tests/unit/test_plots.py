@@ -276,3 +276,20 @@ def test_wheel_panels_follow_the_roles_and_fall_back_to_all_wheels():
     assert [ln.get_label() for ln in fig.axes[5].lines][:4] == ["left", "right", "tail", "nose"]
     lowest = np.minimum.reduce([hist[f"wheel_height_{w}"] for w in ("left", "right", "tail", "nose")])
     np.testing.assert_allclose(fig.axes[6].lines[0].get_ydata(), lowest / FT)
+
+
+def test_plot_recognition_sweep(tmp_path):
+    """The sweep figure takes successes and both kinds of failure, missing values included."""
+    points = [{"recognition_time": 0.1 * i, "outcome": "success",
+               "cto_distance": (3700 + 90 * i) * FT, "min_wheel_height": (34 - 1.4 * i) * FT,
+               "min_rotor_speed": 0.976 - 0.006 * i,
+               "rotor_speed_at_recognition": 0.997 - 0.007 * i, "limited_by": None}
+              for i in range(13)]
+    points += [{"recognition_time": 1.3, "outcome": "low_rotor_speed", "cto_distance": None,
+                "min_wheel_height": None, "min_rotor_speed": 0.9,
+                "rotor_speed_at_recognition": 0.91, "limited_by": "technique"},
+               {"recognition_time": 1.5, "outcome": "low_rotor_speed", "cto_distance": None,
+                "min_wheel_height": None, "min_rotor_speed": 0.9,
+                "rotor_speed_at_recognition": None, "limited_by": "aircraft"}]
+    out = plots.plot_recognition_sweep(points, tmp_path / "rec.png", floor=0.9, title="t")
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
