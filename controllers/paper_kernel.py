@@ -229,12 +229,14 @@ def paper_step(g, s, obs, cmd, ctl):
     # then back up with the torque loop once it recovers)
     droop = obs[O_ROTOR_SPEED] - g[G_CO_NR_REF]
     nr_term = g[G_CO_NR_GAIN] * droop if droop < 0.0 else 0.0
+    # (not in a rejected takeoff: there the pilot spends the rotor's energy on purpose, in the
+    # cushion before the touchdown)
+    rejecting = phase == PH_REJECT
     down_rate = (g[G_CO_DROOP_RATE] if obs[O_ROTOR_SPEED] < g[G_CO_NR_WARNING]
-                 else g[G_CO_RATE])
+                 and not rejecting else g[G_CO_RATE])
     s[b + P_OMIN] = _max(g[G_CO_MIN], prev - down_rate * dt)
     s[b + P_OMAX] = _min(g[G_CO_MAX], prev + g[G_CO_RATE] * dt)
     error = cmd[C_TORQUE] - obs[O_TORQUE] + nr_term
-    rejecting = phase == PH_REJECT
     if rejecting and (on_ground or s[S_LANDED] != 0.0):
         # rejected takeoff on the runway: the collective goes down to flat pitch at the hand
         # rate (and stays there), then the brakes go on
