@@ -71,7 +71,7 @@ def test_every_critical_failure_ends_with_a_named_outcome(pairs):
 @pytest.mark.parametrize("rec", [0.0, 1.0])
 def test_a_lower_liftoff_speed_gives_a_much_lower_rto_45kt_against_toss(pairs, rec):
     """[PAPER] VI: "the lower liftoff airspeed would result in a much lower RTO distance".
-    Measured: 45 kt 3847 / 3535 ft against TOSS 5611 / 5311 ft (recognition 0 / 1 s)."""
+    Measured: 45 kt 3847 / 3766 ft against TOSS 5611 / 5627 ft (recognition 0 / 1 s)."""
     low, toss = _ft(pairs["45 kt", rec]["rto"]), _ft(pairs["TOSS", rec]["rto"])
     assert low is not None and toss is not None
     assert low < 0.8 * toss, (low, toss)
@@ -94,7 +94,7 @@ def test_a_lower_liftoff_speed_gives_a_much_lower_rto_38kt(pairs, rec):
     "not reached: at 45 kt, CDP 74 ft and no recognition time (the paper's terms) mjroll's "
     "longest RTO (3847 ft) is 4 % longer than the critical CTO (3690 ft, paper 3614 ft); "
     "with the 1-s recognition time the critical continue goes below 15 ft, so the CDP must "
-    "rise to 106 ft, where the two balance (RTO 3953 ft, CTO 4000 ft: mjroll optimize "
+    "rise to 104 ft, where the two balance (RTO 4098 ft, CTO 4083 ft: mjroll optimize "
     "--objective runway)"))
 def test_below_toss_the_cto_is_much_longer_than_the_rto(pairs):
     """[PAPER] VI: "for the liftoff speeds below the TOSS, the CTO distance is much longer
