@@ -60,13 +60,13 @@ longitudinal:
   # fixed_tilt holds ground_disc_tilt_deg whatever the speed (the other technique).
   ground_technique: track_v_lo
   # The two gains are calibrated (technique) to the paper's 45-kt case: liftoff at 2100 ft
-  # (mjroll 2107) after a roll of about 62 s (the paper's 80.9-s takeoff; mjroll 80.0 s);
-  # Table 1's gain scaling acts on them (x0.9: +2.9 % CTO, x1.1: -2.4 %; paper +1.85/-4.12).
+  # (mjroll 2107) after a roll of about 62 s (the paper's 80.9-s takeoff; mjroll 79.9 s);
+  # Table 1's gain scaling acts on them (x0.9: +2.7 % CTO, x1.1: -2.2 %; paper +1.85/-4.12).
   ground_speed_kp: 0.0012   # [rad tilt per m/s]
   ground_speed_ki: 0.00011  # [rad tilt per m]
   # the furthest forward the pilot tilts the disc tracking V_LO (technique): calibrated to
   # the paper's Fig. 9 at TOSS (a roll to 61 kt and the climb to 35 ft in about 3500 ft,
-  # mjroll 3585); the roll to 45 kt never reaches it (5.5 deg at most). The aircraft itself
+  # mjroll 3587); the roll to 45 kt never reaches it (5.5 deg at most). The aircraft itself
   # allows far more: the shortest roll to TOSS within P_GR with every tyre on the runway is
   # mjroll.ground_roll_bound's (README, "Fig. 9 at TOSS").
   ground_speed_tilt_max_deg: 6.0
