@@ -238,6 +238,7 @@ class Takeoff(Procedure):
     :meth:`flown_metrics`, :meth:`end_time` and :meth:`end_verdict`."""
 
     is_takeoff = True
+    limited_by: str | None = None   # "aircraft" | "technique": who limits a failed run, if said
     needs_flight = True
     kind_code: int = -1
     metrics_kind = "continued_takeoff"
@@ -335,26 +336,27 @@ class Takeoff(Procedure):
         """True when the takeoff was rejected (a Category A decision); never here."""
         return False
 
-    def rotor_speed_limit(self, ev: dict) -> str:
-        """What limits a ``low_rotor_speed`` run after an engine failure, the aircraft or the
-        technique, from the rotor speed when the pilot recognised the failure: below the floor
-        already, no technique could have saved it (the rotor's energy ran out with the
-        controls held for the recognition time); above it, the pilot's rotor-speed management
-        after recognition did not hold it."""
+    def rotor_speed_limit(self, ev: dict) -> tuple[str | None, str]:
+        """``(limited_by, text)``: what limits a ``low_rotor_speed`` run after an engine
+        failure, ``"aircraft"`` or ``"technique"``, from the rotor speed when the pilot
+        recognised the failure: below the floor already, no technique could have saved it (the
+        rotor's energy ran out with the controls held for the recognition time); above it, the
+        pilot's rotor-speed management after recognition did not hold it. ``(None, "")``
+        without a failure."""
         fail, rec = ev.get("engine_failure"), ev.get("recognition")
         if fail is None:
-            return ""
+            return None, ""
         floor = self.min_rotor_speed
         if rec is None or rec.rotor_speed < floor:
             at = "" if rec is None else f" ({100 * rec.rotor_speed:.1f} % at recognition)"
-            return (f"; the rotor speed ran out with the controls held for the "
-                    f"{self.plan.recognition_time:g}-s recognition time{at}: the aircraft "
-                    f"limits, not the technique")
-        return (f"; the rotor speed was {100 * rec.rotor_speed:.1f} % when the pilot "
-                f"recognised the failure {self.plan.recognition_time:g} s after it, above the "
-                f"{100 * floor:.0f} % floor: the pilot's response after recognition (his "
-                f"reaction delay, the collective's hand rate) did not stop the droop: the "
-                f"technique limits")
+            return "aircraft", (f"; the rotor speed ran out with the controls held for the "
+                                f"{self.plan.recognition_time:g}-s recognition time{at}: the "
+                                f"aircraft limits, not the technique")
+        return "technique", (
+            f"; the rotor speed was {100 * rec.rotor_speed:.1f} % when the pilot recognised the "
+            f"failure {self.plan.recognition_time:g} s after it, above the {100 * floor:.0f} % "
+            f"floor: the pilot's response after recognition (his reaction delay, the "
+            f"collective's hand rate) did not stop the droop: the technique limits")
 
     def unreached_reason(self) -> tuple[str, str] | None:
         """``(outcome, reason)`` when the run ended before an event the takeoff needs."""
@@ -510,8 +512,8 @@ class Takeoff(Procedure):
             elif status == loop.STATUS_ABORT:
                 self.abort = loop.abort_message(self.cs, self.plan, self.ck)
                 if self.abort[0] == "low_rotor_speed":
-                    self.abort = (self.abort[0],
-                                  self.abort[1] + self.rotor_speed_limit(self.phases.events))
+                    self.limited_by, text = self.rotor_speed_limit(self.phases.events)
+                    self.abort = (self.abort[0], self.abort[1] + text)
                 reason = self.abort[1]
             elif status == loop.STATUS_CONTACT:
                 if int(li[loop.LI_CONTACT_GEOM]) == crash.tolist().index(veh.kernels().boom_geom):
@@ -577,6 +579,8 @@ class Takeoff(Procedure):
             if out[key] is not None and not math.isfinite(out[key]):
                 out[key] = None
         out["decision"] = self.phases.decision
+        if self.limited_by is not None:
+            out["failure_limited_by"] = self.limited_by
         m = self.flown_metrics(history, ev)
         rec = ev.get("recognition")
         if rec is not None:

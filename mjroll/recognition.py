@@ -6,8 +6,8 @@ continued takeoff (its failure point and CDP as they are) for each recognition t
 reports, per time, the outcome, the CTO distance, the lowest wheel height, the lowest rotor
 speed, the rotor speed at the recognition instant, and for a failed run who limits it: the
 aircraft (the rotor below the floor with the controls still held, so no technique could have
-saved it) or the technique (``mjroll.procedures.Takeoff.rotor_speed_limit``, the run's own
-reason). :func:`mjroll.plots.plot_recognition_sweep` draws it; ``mjroll figures`` writes it
+saved it) or the technique (the run's own ``failure_limited_by``,
+``mjroll.procedures.Takeoff.rotor_speed_limit``). :func:`mjroll.plots.plot_recognition_sweep` draws it; ``mjroll figures`` writes it
 for the paper case (``recognition_sweep``).
 """
 
@@ -16,21 +16,10 @@ from __future__ import annotations
 from mjroll import config
 from mjroll.executor import map_jobs
 
-__all__ = ["RECOGNITION_TIMES_S", "recognition_run", "recognition_sweep", "limited_by"]
+__all__ = ["RECOGNITION_TIMES_S", "recognition_run", "recognition_sweep"]
 
 RECOGNITION_TIMES_S = tuple(round(0.1 * i, 1) for i in range(21))
 """[s] the sweep's recognition times: 0 to 2 s in 0.1-s steps."""
-
-
-def limited_by(outcome: str, reason: str) -> str | None:
-    """``"aircraft"``, ``"technique"`` or None (a success, or a failure that does not say)."""
-    if outcome == "success":
-        return None
-    if "the aircraft limits" in reason:
-        return "aircraft"
-    if "the technique limits" in reason:
-        return "technique"
-    return None
 
 
 def recognition_run(args) -> dict:
@@ -47,7 +36,7 @@ def recognition_run(args) -> dict:
             "cto_distance": s.get("cto_distance"), "min_wheel_height": s.get("min_wheel_height"),
             "min_rotor_speed": s.get("min_rotor_speed"),
             "rotor_speed_at_recognition": s.get("recognition_rotor_speed"),
-            "limited_by": limited_by(result.outcome, reason)}
+            "limited_by": s.get("failure_limited_by")}
 
 
 def recognition_sweep(base_scenario="paper_fig5", times_s=RECOGNITION_TIMES_S, *,
@@ -71,7 +60,8 @@ def recognition_sweep(base_scenario="paper_fig5", times_s=RECOGNITION_TIMES_S, *
         One per time, SI: ``recognition_time`` [s], ``outcome``, ``reason``, ``cto_distance``
         [m] (None unless a success), ``min_wheel_height`` [m], ``min_rotor_speed`` [-],
         ``rotor_speed_at_recognition`` [-] (None if the run ended before it),
-        ``limited_by`` (:func:`limited_by`).
+        ``limited_by`` (the run's ``failure_limited_by``: ``"aircraft"`` or ``"technique"``,
+        None when it does not say: :meth:`mjroll.procedures.Takeoff.rotor_speed_limit`).
     """
     from mjroll.optimize import _scenario_path
 

@@ -56,6 +56,7 @@ SUMMARY_FIELDS = (
     ("oei_torque_available", "oei_torque_available_pct", 0.01),
     ("engine_failure_at", "engine_failure_at", None),
     ("decision", "decision", None),
+    ("failure_limited_by", "failure_limited_by", None),
     ("recognition_time", "recognition_time_s", 1.0),
     # takeoffs: the distances (a success only; mjroll.metrics)
     ("liftoff_distance", "liftoff_distance_ft", units.FT),

@@ -26,17 +26,16 @@ from __future__ import annotations
 
 import copy
 import json
-import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+from vehicle_copy import copy_apache
 import yaml
 
 from mjroll import cli
 
 ROOT = Path(__file__).resolve().parents[2]
-ASSETS = ROOT / "assets"
 NAME = "apache4"
 LB, G = 0.45359237, 9.80665        # [kg], [m/s^2] (the scene's gravity)
 SHIFT = 0.2                        # [m] each tail leg off the centreline
@@ -100,9 +99,7 @@ def _halve_strut(section: dict) -> dict:
 def _four_wheel_copy(base: Path, name: str, *, wingless: bool = False) -> Path:
     """``base/name``: the Apache folder with its tail wheel split into a pair (and, if
     ``wingless``, without its stub wing), its MJCF and scene beside it; returns ``base``."""
-    shutil.copytree(ASSETS / "apache", base / name)
-    for xml in ("apache.xml", "runway_scene.xml"):   # the manifest names ../apache.xml ...
-        shutil.copy(ASSETS / xml, base / xml)
+    copy_apache(base, name)
     _split_tail_wheel(base / "apache.xml")
     if wingless:
         _drop_wing(base / name / "forces.yaml", base / "apache.xml")

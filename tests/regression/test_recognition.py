@@ -114,5 +114,6 @@ def test_past_the_last_success_the_run_says_who_limits(sweep):
         aircraft = time[-1] < t_rec - 0.01 or nr_at_rec < 0.90 - 1e-3
         want = "the aircraft limits" if aircraft else "the technique limits"
         assert want in s["reason"], (t, nr_at_rec, s["reason"])
+        assert s["failure_limited_by"] == ("aircraft" if aircraft else "technique")
     # the longest recognition times run out of rotor energy before the pilot acts
     assert "the aircraft limits" in sweep[2.0].summary["reason"]

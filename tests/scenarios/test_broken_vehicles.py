@@ -15,18 +15,16 @@ from __future__ import annotations
 
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from vehicle_copy import copy_apache, scenario_for
 
 from mjroll import cli
 
 ROOT = Path(__file__).resolve().parents[2]
-ASSETS = ROOT / "assets"
-SCENARIO = ROOT / "scenarios" / "paper_fig5.yaml"
 NAME = "broken"
 
 
@@ -155,9 +153,7 @@ def _make_case(base: Path, path: str, edit) -> Path:
     """The vehicle folder ``base/broken`` (a copy of assets/apache with its MJCF and scene
     beside it, as the manifest names them ``../apache.xml``) with one file broken, and a
     scenario flying it; returns the scenario path."""
-    shutil.copytree(ASSETS / "apache", base / NAME)
-    for xml in ("apache.xml", "runway_scene.xml"):
-        shutil.copy(ASSETS / xml, base / xml)
+    copy_apache(base, NAME)
     target = base / path
     if edit is None:
         target.unlink()
@@ -166,11 +162,7 @@ def _make_case(base: Path, path: str, edit) -> Path:
         changed = edit(text)
         assert changed != text
         target.write_text(changed, encoding="utf-8")
-    scenario = base / "scenario.yaml"
-    text = SCENARIO.read_text(encoding="utf-8")
-    assert "  model: apache\n" in text
-    scenario.write_text(text.replace("  model: apache\n", f"  model: {NAME}\n"), encoding="utf-8")
-    return scenario
+    return scenario_for(base / "scenario.yaml", "paper_fig5.yaml", NAME)
 
 
 @pytest.fixture

@@ -17,18 +17,14 @@ e^-6 of what it was) the torque available is 80 % to within 0.5 %.
 """
 
 import csv
-import json
 import re
-import shutil
 from pathlib import Path
 
 import pytest
+from vehicle_copy import copy_apache, flat_summary, scenario_for
 
 from mjroll import cli
 
-ROOT = Path(__file__).resolve().parents[2]
-ASSETS = ROOT / "assets"
-SCENARIO = ROOT / "scenarios" / "paper_aeo.yaml"
 NAME = "wingless"
 
 
@@ -39,9 +35,7 @@ def _drop_wing(text: str) -> str:
 
 
 def _folder(base: Path, drop_data=True) -> Path:
-    shutil.copytree(ASSETS / "apache", base / NAME)
-    for xml in ("apache.xml", "runway_scene.xml"):
-        shutil.copy(ASSETS / xml, base / xml)
+    copy_apache(base, NAME)
     if drop_data:
         forces = base / NAME / "forces.yaml"
         forces.write_text(_drop_wing(forces.read_text(encoding="utf-8")), encoding="utf-8")
@@ -50,11 +44,7 @@ def _folder(base: Path, drop_data=True) -> Path:
     changed = re.sub(r'\s*<site name="wing_ac"[^>]*/>', "", text)
     assert changed != text
     mjcf.write_text(changed, encoding="utf-8")
-    scenario = base / "scenario.yaml"
-    text = SCENARIO.read_text(encoding="utf-8")
-    assert "  model: apache\n" in text
-    scenario.write_text(text.replace("  model: apache\n", f"  model: {NAME}\n"), encoding="utf-8")
-    return scenario
+    return scenario_for(base / "scenario.yaml", "paper_aeo.yaml", NAME)
 
 
 @pytest.fixture
@@ -72,12 +62,7 @@ def test_the_wingless_apache_validates_and_flies(env, capsys):
                      "--set", "stop.max_time_s=90", "--set", "procedure.liftoff_speed_kt=20",
                      "--set", "procedure.end_height_ft=10"])
     assert code == 0, capsys.readouterr().err
-    summary = json.loads((out / "summary.json").read_text())
-    flat = {}
-    for value in summary.values():
-        if isinstance(value, dict):
-            flat.update(value)
-    flat.update(summary)
+    flat = flat_summary(out)
     assert flat["outcome"] == "success", flat.get("reason")
     # it rolled, lifted off and climbed to 10 ft: 20 KTAS is reached on the runway
     assert 50.0 < flat["liftoff_distance_ft"] < flat["takeoff_distance_ft"] < 3000.0
@@ -92,10 +77,7 @@ def test_the_wing_data_with_a_wingless_mjcf_is_refused_in_one_line(env, capsys):
 
 def test_a_three_engine_apache_flies_an_engine_failure_on_its_two_survivors(env, capsys):
     name = "three"
-    shutil.copytree(ASSETS / "apache", env / name)
-    for xml in ("apache.xml", "runway_scene.xml"):
-        shutil.copy(ASSETS / xml, env / xml)
-    forces = env / name / "forces.yaml"
+    forces = copy_apache(env, name) / "forces.yaml"
     text = forces.read_text(encoding="utf-8")
     for key, old, new in (("count", 2, 3), ("aeo_engine_limit_pct", 57.0, 40.0),
                           ("oei_contingency_pct", 61.0, 40.0), ("oei_30min_pct", 57.0, 35.0)):
@@ -103,20 +85,13 @@ def test_a_three_engine_apache_flies_an_engine_failure_on_its_two_survivors(env,
         assert old in text, old
         text = text.replace(old, new)
     forces.write_text(text, encoding="utf-8")
-    scenario = env / "three.yaml"
-    base = (ROOT / "scenarios" / "paper_fig5.yaml").read_text(encoding="utf-8")
-    scenario.write_text(base.replace("  model: apache\n", f"  model: {name}\n"), encoding="utf-8")
+    scenario = scenario_for(env / "three.yaml", "paper_fig5.yaml", name)
     out = env / "out3"
     code = cli.main(["run", str(scenario), "--quiet", "--out", str(out),
                      "--set", "engine_failure.at=height", "--set", "engine_failure.height_ft=5",
                      "--set", "procedure.liftoff_speed_kt=25", "--set", "stop.max_time_s=100"])
     assert code == 0, capsys.readouterr().err
-    summary = json.loads((out / "summary.json").read_text())
-    flat = {}
-    for value in summary.values():
-        if isinstance(value, dict):
-            flat.update(value)
-    flat.update(summary)
+    flat = flat_summary(out)
     assert flat["outcome"] in ("success", "cto_not_reached"), flat.get("reason")
     assert flat["takeoff_torque_available_pct"] == pytest.approx(100.0, abs=1e-9)
     assert flat["oei_torque_available_pct"] == pytest.approx(80.0, abs=1e-9)
