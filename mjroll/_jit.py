@@ -12,68 +12,33 @@ numba's cache and edits in other files
 --------------------------------------
 ``cache=True`` keys a kernel's machine code on its own file only: a kernel that calls a
 kernel of another file, or reads an index constant declared in :mod:`mjroll.layout`, kept its
-stale machine code after that other file changed (a silent wrong answer after an edit). So the
-cache lives in a folder named by the SHA-256 of every source file that holds or feeds a
-kernel (:func:`kernel_sources`): any edit there starts a fresh folder, and old folders are
-never read again (delete ``~/.cache/mjroll/numba`` to reclaim them). ``NUMBA_CACHE_DIR``, when
-the user sets it, is used as it is.
+stale machine code after that other file changed (a silent wrong answer after an edit). So
+every kernel's cache entry is stamped with the SHA-256 of every source file that holds or
+feeds a kernel (:func:`kernel_sources`), and kept where :mod:`mjroll.kernel_cache` says: the
+cache the wheel build compiled (shipped in the package) or a per-user folder of this source
+state. ``NUMBA_CACHE_DIR``, when the user sets it, is used as it is (numba's own keys).
 """
 
-import hashlib
 import os
-from pathlib import Path
+
+from mjroll.kernel_cache import KERNEL_FEEDS, kernel_source_hash, kernel_sources
 
 __all__ = ["JIT_ENABLED", "KERNEL_FEEDS", "kernel_sources", "kernel_source_hash", "njit",
            "cfunc", "py_func"]
 
 JIT_ENABLED = False
 
-KERNEL_FEEDS = ("layout.py", "units.py", "rotor_algebra.py", "rotor_params.py",
-                "airframe_params.py")
-"""Files without kernels of their own whose constants the kernels compile in."""
-
-
-def kernel_sources() -> list[Path]:
-    """The source files whose edits must not reuse cached machine code: every module of the
-    package and of its pilots that uses :mod:`mjroll._jit`, and :data:`KERNEL_FEEDS`."""
-    here = Path(__file__).resolve().parent
-    out = []
-    for folder in (here, here / "controllers"):
-        for path in sorted(folder.glob("*.py")):
-            if path.name in KERNEL_FEEDS or b"_jit" in path.read_bytes():
-                out.append(path)
-    return out
-
-
-def kernel_source_hash() -> str:
-    """SHA-256 (16 hex digits) over the names and contents of :func:`kernel_sources`."""
-    h = hashlib.sha256()
-    for path in kernel_sources():
-        h.update(path.name.encode())
-        h.update(path.read_bytes())
-    return h.hexdigest()[:16]
-
-
-def _salt_numba_cache() -> None:
-    """Point numba's cache at a folder of this source state (must run before numba loads)."""
-    if os.environ.get("NUMBA_CACHE_DIR"):
-        return
-    root = Path.home() / ".cache" / "mjroll" / "numba" / kernel_source_hash()
-    try:
-        root.mkdir(parents=True, exist_ok=True)
-    except OSError:  # no writable home: numba's own default (next to the sources)
-        return
-    os.environ["NUMBA_CACHE_DIR"] = str(root)
-
-
 if not os.environ.get("MJROLL_NO_JIT"):
-    _salt_numba_cache()
     try:  # pragma: no cover - depends on the environment
         import numba as _numba
 
         JIT_ENABLED = True
     except ImportError:  # pragma: no cover
         _numba = None
+    if JIT_ENABLED:  # pragma: no cover - depends on the environment
+        from mjroll import kernel_cache as _kernel_cache
+
+        _kernel_cache.install()
 
 
 def njit(func=None, **options):

@@ -70,6 +70,10 @@ def _cap_blas_threads() -> None:
         os.environ.setdefault(name, "1")
 
 
+NO_KERNEL_COMMANDS = frozenset({"validate", "scenarios", "plot"})
+"""Commands that fly nothing: they never wait for the kernels (:mod:`mjroll.kernel_cache`)."""
+
+
 def main(argv=None) -> int:
     _cap_blas_threads()  # before build_parser: the subcommand modules import numpy
     parser = build_parser()
@@ -83,6 +87,10 @@ def main(argv=None) -> int:
 
         pilots.allow_code()  # also for the worker processes this run starts
     try:
+        if args.command not in NO_KERNEL_COMMANDS:
+            from mjroll.kernel_warm import ensure_ready
+
+            ensure_ready()  # a compile, if one is due, announced here and done once
         code = args.func(args)
         sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's exit
         return code

@@ -503,6 +503,9 @@ def _run_pool(func, jobs, todo, emit, workers, keys):
     from concurrent.futures import ProcessPoolExecutor, as_completed
     from concurrent.futures.process import BrokenProcessPool
 
+    from mjroll.kernel_warm import ensure_ready
+
+    ensure_ready()  # compile here, once, announced: the workers then only load the kernels
     context = _context()
     lifeline_r, lifeline_w = context.Pipe(duplex=False)
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,

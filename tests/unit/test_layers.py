@@ -15,7 +15,7 @@ from pathlib import Path
 import mjroll
 
 LAYERS = {
-    "units": 1, "frames": 1, "_jit": 1, "params": 1, "layout": 1,
+    "units": 1, "frames": 1, "_jit": 1, "kernel_cache": 1, "params": 1, "layout": 1,
     "errors": 1, "yamlio": 1, "suffixes": 1,  # the input layer: error base, reader, suffixes
     "atmosphere": 2,
     "config": 3, "types": 3, "pilots": 3, "vehicles": 3, "summary_fields": 3,
@@ -36,6 +36,7 @@ LAYERS = {
     "executor": 8, "sweep": 8, "figures": 8,
     "runway": 8, "runway_required": 8, "runway_cdp": 8, "optimize": 8, "optimize_report": 8,
     "ground_roll_bound": 8, "recognition": 8,
+    "kernel_warm": 8,  # flies a takeoff to compile the kernels (install, first use)
     "render": 8, "render_camera": 8, "render_overlay": 8, "render_scene": 8, "render_writer": 8,
     "plots": 8, "plots_takeoff": 8, "plots_runs": 8,
     "chart": 8, "chart_spec": 8, "chart_search": 8, "chart_run": 8, "chart_report": 8,
