@@ -19,6 +19,7 @@ import sys
 import time
 
 from mjroll import kernel_cache
+from mjroll.errors import InputDataError
 
 __all__ = ["warm", "ensure_ready"]
 
@@ -52,6 +53,8 @@ def ensure_ready(stream=None) -> float:
     t_cpu, t_wall = time.process_time(), time.perf_counter()
     try:
         warm()
+    except InputDataError:  # the environment is wrong (e.g. MJROLL_MJSTEP): the command says so
+        return time.process_time() - t_cpu
     except Exception as err:  # the command itself will say what is wrong, if anything
         print(f"mjroll: the kernels' warm-up failed ({type(err).__name__}: {err}); they "
               f"compile as they are used", file=stream, flush=True)

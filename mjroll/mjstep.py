@@ -60,7 +60,8 @@ import mujoco
 from mjroll._jit import JIT_ENABLED, njit
 from mjroll.errors import InputDataError
 
-__all__ = ["MODE_ENV", "TESTED", "MjStepError", "Stepper", "stepper", "handles",
+__all__ = ["MODE_ENV", "TIMERS_ENV", "TESTED", "MjStepError", "Stepper", "stepper", "handles",
+           "quiet_timers",
            "mj_step_call", "python_step"]
 
 MODE_ENV = "MJROLL_MJSTEP"
@@ -195,10 +196,45 @@ def stepper() -> Stepper:
     return Stepper("c", ctypes.cast(fn, ctypes.c_void_p).value, "")
 
 
+# ------------------------------------------------------------------ MuJoCo's timers
+TIMERS_ENV = "MJROLL_MUJOCO_TIMERS"
+"""Set (to anything) to keep MuJoCo's own timers (``mjData.timer``) running."""
+
+_TIME_CALLBACK: list = []
+
+
+def _zero_time() -> float:
+    return 0.0
+
+
+@functools.lru_cache(maxsize=1)
+def quiet_timers() -> bool:
+    """Point MuJoCo's time callback (``mjcb_time``) at a C function that returns 0.
+
+    ``mj_step`` reads its clock about ten times per step for ``mjData.timer``, which nothing
+    in mjroll reads: that cost 1.1 us of a 7.6-us ``mj_step`` of the Apache model (a run's
+    MuJoCo state is bit-identical either way: ``tests/unit/test_mjstep.py``). Done once per
+    process, when the first run gets its handles; not when :data:`TIMERS_ENV` is set, when
+    another callback is already installed, or without numba (a C function is needed: a
+    Python callback would cost more than the clock). Returns whether it was done."""
+    if not JIT_ENABLED or os.environ.get(TIMERS_ENV) or mujoco.get_mjcb_time() is not None:
+        return False
+    from numba import types as _types
+
+    from mjroll._jit import cfunc
+
+    zero = cfunc(_types.float64())(_zero_time)
+    pointer = ctypes.CFUNCTYPE(ctypes.c_double)(zero.address)
+    _TIME_CALLBACK.extend((zero, pointer))   # both must stay alive while MuJoCo calls it
+    mujoco.set_mjcb_time(pointer)
+    return True
+
+
 def handles(model, data) -> tuple[int, int, int]:
     """``(fn, model, data)`` for :func:`mj_step_call`: the addresses of the C ``mj_step``
     and of the structs (fast path), or the callback's address and the keys under which the
-    model and data are registered (fallback)."""
+    model and data are registered (fallback). Quiets MuJoCo's timers (:func:`quiet_timers`)."""
+    quiet_timers()
     way = stepper()
     if way.mode == "c":
         return way.address, struct_address(model), struct_address(data)

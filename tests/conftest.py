@@ -30,3 +30,13 @@ def pytest_collection_modifyitems(config, items):
         tier = pathlib.Path(str(item.fspath)).parent.name
         if tier not in FAST_TIERS and item.get_closest_marker("fast") is None:
             item.add_marker(pytest.mark.slow)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def kernels_ready():
+    """The flight kernels compiled (or loaded) once, before the first test: a command run in
+    a test then prints no first-compile notice (mjroll.kernel_warm.ensure_ready), whichever
+    test comes first."""
+    from mjroll.kernel_warm import ensure_ready
+
+    ensure_ready()

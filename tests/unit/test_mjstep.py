@@ -218,3 +218,40 @@ def test_the_cli_reports_a_bad_mode_in_one_line_exit_2(fresh, tmp_path, capsys):
     assert code == 2 and len(err) == 1, err
     assert err[0].startswith("mjroll: error: MJROLL_MJSTEP='fast': allowed:"), err
     assert not (tmp_path / "o" / "summary.json").exists()
+
+
+@pytest.mark.skipif(not JIT_ENABLED, reason="the zero clock is a compiled C function")
+def test_quieted_timers_step_bit_identically(monkeypatch):
+    """MuJoCo's clock feeds only mjData.timer: the Apache model stepped 2,000 times with
+    the zero clock (mjstep.quiet_timers) and with MuJoCo's own is the same bit for bit, and
+    the timers then read 0."""
+    from mjroll.physics_model import assets_dir
+
+    model = mujoco.MjModel.from_xml_path(str(assets_dir() / "runway_scene.xml"))
+    saved = mujoco.get_mjcb_time()
+
+    def fly(quiet):
+        mujoco.set_mjcb_time(None)
+        mjstep.quiet_timers.cache_clear()
+        monkeypatch.setattr(mjstep, "_TIME_CALLBACK", [])
+        if quiet:
+            assert mjstep.quiet_timers()
+        data = mujoco.MjData(model)
+        data.qvel[0] = 10.0
+        for _ in range(2000):
+            mujoco.mj_step(model, data)
+        return data.qpos.copy(), data.qvel.copy(), data.timer[mujoco.mjtTimer.mjTIMER_STEP]
+
+    try:
+        own = fly(False)
+        quiet = fly(True)
+        monkeypatch.setenv(mjstep.TIMERS_ENV, "1")
+        mujoco.set_mjcb_time(None)
+        mjstep.quiet_timers.cache_clear()
+        assert not mjstep.quiet_timers()          # asked to keep MuJoCo's timers
+    finally:
+        mujoco.set_mjcb_time(saved)
+        mjstep.quiet_timers.cache_clear()
+    assert np.array_equal(own[0], quiet[0]) and np.array_equal(own[1], quiet[1])
+    assert own[2].duration > 0.0 and quiet[2].duration == 0.0
+    assert own[2].number == quiet[2].number == 2000
