@@ -228,8 +228,9 @@ def chart_document(spec: ChartSpec, results: list[dict], provenance: dict, *,
                    flown: int | None = None) -> dict:
     """What ``mjroll chart --json`` prints (and ``--out DIR`` writes as ``chart.json``).
 
-    ``wall_time`` [s] is this run's; ``cpu_time`` [s] the CPU time of the processes that
-    flew its ``flown`` conditions (those not taken from the results file)."""
+    ``wall_time`` [s] is this run's; ``cpu_time`` [s] the CPU time of every process of the
+    run (this one and its workers, pool start-up included) that flew its ``flown``
+    conditions (those not taken from the results file)."""
     rows = [condition_for_output(r["condition"], r["result"]) for r in results]
     lengths = list(spec.runway_lengths_ft) or default_runway_lengths(rows)
     counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}

@@ -26,6 +26,10 @@ __all__ = ["run_chart", "weight_limits_lb", "max_weight"]
 
 FT, LB = units.FT, units.LB
 
+CONDITION_CPU = 20.0
+"""[s] CPU of one chart condition with the default search (the must-show chart: 16,089
+takeoffs, about 40 s each of 12 conditions on 2 workers)."""
+
 
 def _condition_job(args):
     """One condition (a picklable job): ``(scenario_path, fixed, condition, search, warm,
@@ -41,12 +45,12 @@ def _condition_job(args):
         mj = executor.map_jobs
     else:
         mj = None
-    t0, c0 = time.perf_counter(), time.process_time()
+    t0, c0 = time.perf_counter(), executor.tree_cpu_time()
     res = _json_si(evaluate_condition(scenario, search, warm, map_jobs=mj, workers=inner))
     # what it cost, outside the record (records are the same on every run): CPU time of
-    # this process (the flying, unless the speeds ran on an inner pool) and wall time
-    res[COST_KEY] = {"cpu_s": time.process_time() - c0, "wall_s": time.perf_counter() - t0,
-                     "inner_workers": inner}
+    # this process and of the inner pool's workers (ended by now), and wall time
+    res[COST_KEY] = {"cpu_s": executor.tree_cpu_time() - c0,
+                     "wall_s": time.perf_counter() - t0, "inner_workers": inner}
     return res
 
 
@@ -151,8 +155,8 @@ def run_chart(spec: ChartSpec, *, workers: int | None = None, scheduler: str | N
         terminal) or False.
     cost : list, optional
         Gets one ``{"cpu_s", "wall_s", "inner_workers"}`` per condition flown (not those
-        taken from the results file): the CPU time of the process that flew it (all of it
-        when ``inner_workers`` is 1; without its inner pool's workers otherwise).
+        taken from the results file): the CPU time of the process that flew it and of its
+        inner pool's workers (:func:`mjroll.executor.tree_cpu_time`).
 
     Returns
     -------
@@ -165,7 +169,7 @@ def run_chart(spec: ChartSpec, *, workers: int | None = None, scheduler: str | N
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)
                                 or workers < 1):
         raise ChartError(f"--workers {workers!r}: must be a whole number of at least 1")
-    n_workers = workers or executor.default_workers()
+    n_workers = workers or executor.pool_size(len(spec.conditions), CONDITION_CPU)
     chains: dict = {}
     for c in spec.conditions:
         chains.setdefault(c.chain(), []).append(c)
@@ -277,7 +281,7 @@ def max_weight(spec: ChartSpec, runway_length_ft: float, *, step_lb: float = DEF
         raise ChartError(f"max-weight: the weights searched ({_num(lo_w)} to {_num(hi_w)} lb) "
                          f"are closer than the step ({_num(step_lb)} lb)")
     base = spec.conditions[0]
-    n_workers = workers or executor.default_workers()
+    n_workers = workers or executor.free_cores()   # a condition's work always pays
     path = str(spec.scenario_path)
     flown: dict = {}      # weight -> SI result
     order: list = []

@@ -17,8 +17,9 @@ process as each job finishes, in completion order; an exception from it stops th
 
 Where the jobs run
     ``workers=1`` (or a single job) runs them here, one after the other. Otherwise on a
-    local process pool of ``workers`` processes (default :func:`default_workers`, the
-    cores this process may use; never more than the jobs), each a fresh interpreter
+    local process pool of ``workers`` processes (default :func:`pool_size`: the cores the
+    machine's load leaves free, never more than the jobs, and only as many as pay for their
+    start-up given the caller's ``job_cpu_s``), each a fresh interpreter
     (``forkserver``, or ``spawn`` where there is none: a process holding threads is never
     forked). ``scheduler="tcp://host:8786"`` runs them on a Dask cluster instead (needs
     ``pip install 'mjroll[cluster]'``; the workers must import mjroll and see the same
@@ -83,6 +84,11 @@ __all__ = [
     "WorkerError",
     "map_jobs",
     "default_workers",
+    "free_cores",
+    "pool_size",
+    "tree_cpu_time",
+    "WORKER_STARTUP_CPU",
+    "TAKEOFF_CPU",
     "read_jsonl",
     "run_jobs",
 ]
@@ -431,6 +437,77 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+WORKER_STARTUP_CPU = 2.0
+"""[s] CPU a fresh pool worker spends before its first job: the interpreter, numpy, MuJoCo and
+numba imported, the kernels loaded, the model compiled, the trims of its condition (about 2 s
+measured by ``benchmarks/analysis_speed.py``: ``runway`` with 2 workers used 79 % more CPU
+than with one, for no wall time)."""
+
+TAKEOFF_CPU = 0.45
+"""[s] CPU of one whole takeoff in a warm process (paper_fig5: 0.38-0.41 s, ``benchmarks/
+cto_speed.py``), the unit the callers' job costs are written in."""
+
+POOL_OVERHEAD = 0.15
+"""The most the workers' start-up may add to the work, as a fraction of it, for the default
+pool to take more than one worker."""
+
+
+def free_cores() -> int:
+    """The cores this process may use that the machine's load leaves free (at least 1): the
+    affinity count less the 1-minute load average beyond this process's own runnable one."""
+    cores = default_workers()
+    try:
+        load = os.getloadavg()[0]
+    except (AttributeError, OSError):  # pragma: no cover - not on this platform
+        return cores
+    busy = max(0.0, load - 1.0)
+    return max(1, min(cores, int(cores - busy + 0.5)))
+
+
+def pool_size(n_jobs: int, job_cpu_s: float | None = None, cores: int | None = None) -> int:
+    """The default number of worker processes for ``n_jobs`` jobs of about ``job_cpu_s`` CPU
+    seconds each: no more than the free cores (:func:`free_cores`, or ``cores``) and the jobs,
+    and only as many as pay: ``n`` workers cost ``n`` x :data:`WORKER_STARTUP_CPU` more than
+    running here, allowed up to :data:`POOL_OVERHEAD` of the work. ``job_cpu_s`` None (the
+    cost unknown): the free cores, at most one per job."""
+    n = max(1, min(free_cores() if cores is None else cores, int(n_jobs)))
+    if job_cpu_s is None:
+        return n
+    work = max(0.0, float(job_cpu_s)) * n_jobs
+    while n > 1 and n * WORKER_STARTUP_CPU > POOL_OVERHEAD * work:
+        n -= 1
+    return n
+
+
+_ACCOUNT = {"workers": 0.0}
+"""CPU seconds the workers of this process's pools and Dask tasks reported (their start-up
+and every job, nested pools included): :func:`tree_cpu_time`."""
+
+_REPORTED = {"cpu": 0.0}
+"""In a worker: how much of its own :func:`tree_cpu_time` it has reported so far."""
+
+
+def tree_cpu_time() -> float:
+    """CPU seconds (user + system) of this process, of its children that have ended and been
+    waited for, and of every worker its pools and Dask tasks ran on (what they reported:
+    pool workers are the forkserver's children, not this process's, so the kernel's account
+    of this process never holds them)."""
+    import resource
+
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime + _ACCOUNT["workers"]
+
+
+def _accounted(func, job):
+    """A job as a worker runs it: ``(value, cpu)``, ``cpu`` the worker's CPU since its last
+    report (its start-up on its first job; nested pools included)."""
+    value = func(job)
+    now = tree_cpu_time()
+    cpu, _REPORTED["cpu"] = now - _REPORTED["cpu"], now
+    return value, cpu
+
+
 EXIT_ORPHANED = 70
 """Exit status of a pool worker whose main process died."""
 
@@ -511,14 +588,15 @@ def _run_pool(func, jobs, todo, emit, workers, keys):
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
                                initializer=_worker_init, initargs=(lifeline_r,))
     try:
-        futures = {pool.submit(func, jobs[i]): i for i in todo}
+        futures = {pool.submit(_accounted, func, jobs[i]): i for i in todo}
         for future in as_completed(futures):
             i = futures[future]
             try:
-                value = future.result()
+                value, cpu = future.result()
             except BrokenProcessPool as err:
                 raise WorkerError(f"{_job_name(i, keys)} could not be run: a worker process "
                                   f"died ({_one_line(err)})") from err
+            _ACCOUNT["workers"] += cpu
             emit(i, value)
     except BaseException:
         _stop_workers(pool)
@@ -553,15 +631,16 @@ def _run_dask(func, jobs, todo, emit, distributed, client, keys):
     infrastructure += (CancelledError, OSError)
     futures = []
     try:
-        futures = [client.submit(func, jobs[i], pure=False) for i in todo]
+        futures = [client.submit(_accounted, func, jobs[i], pure=False) for i in todo]
         owner = {f.key: i for f, i in zip(futures, todo)}
         for future in distributed.as_completed(futures):
             i = owner[future.key]
             try:
-                value = future.result()
+                value, cpu = future.result()
             except infrastructure as err:
                 raise WorkerError(f"{_job_name(i, keys)} could not be run on the cluster: "
                                   f"{type(err).__name__}: {_one_line(err)}") from err
+            _ACCOUNT["workers"] += cpu
             emit(i, value)
     finally:
         if futures:
@@ -586,7 +665,7 @@ def run_jobs(func: Callable[[Any], Any], jobs: Sequence[Any], *, workers: int | 
              scheduler: str | None = None,
              on_result: Callable[[int, Any], None] | None = None,
              results: ResultsFile | None = None, progress: bool | None = None,
-             label: str = "jobs", unit: str = "jobs") -> list:
+             label: str = "jobs", unit: str = "jobs", job_cpu_s: float | None = None) -> list:
     """Run ``func(job)`` for every job (see the module docstring for the whole contract).
 
     Parameters
@@ -595,8 +674,12 @@ def run_jobs(func: Callable[[Any], Any], jobs: Sequence[Any], *, workers: int | 
         A module-level (picklable) function of one argument.
     jobs : sequence
         Its arguments (picklable).
+    job_cpu_s : float, optional
+        About how much CPU one job costs [s]: the default pool size weighs it against the
+        workers' start-up (:func:`pool_size`).
     workers : int, optional
-        Local processes (default :func:`default_workers`, never more than the jobs to
+        Local processes (default :func:`pool_size`: the free cores, only as many as pay for
+        their start-up; never more than the jobs to
         run); 1 runs in this process. Not with ``scheduler``.
     scheduler : str, optional
         Address of a Dask scheduler to run on instead.
@@ -671,7 +754,7 @@ def run_jobs(func: Callable[[Any], Any], jobs: Sequence[Any], *, workers: int | 
             if dask is not None:
                 _run_dask(func, jobs, todo, emit, *dask, keys)
             else:
-                n = min(workers or default_workers(), len(todo))
+                n = min(workers or pool_size(len(todo), job_cpu_s), len(todo))
                 if n == 1:
                     _run_here(func, jobs, todo, emit)
                 else:

@@ -56,7 +56,7 @@ Command line
 ------------
 ``mjroll optimize [SCENARIO] --liftoff-speeds-kt A:B:S [--objective cto|runway] [--set
 KEY=VALUE] [--out DIR [--resume]] [--workers N | --scheduler ADDR] [--json]``. The speeds
-run on :mod:`mjroll.executor` (all cores; Ctrl-C stops the workers at once). With ``--out
+run on :mod:`mjroll.executor` (as many workers as pay; Ctrl-C stops the workers at once). With ``--out
 DIR`` each finished speed is appended to ``DIR/points.jsonl`` as it finishes
 (:func:`points_file`) and the summary (the ``--json`` object, with ``provenance``) is
 written to ``DIR/optimize.json``; ``--resume`` skips the speeds already in
@@ -90,7 +90,7 @@ from pathlib import Path
 import numpy as np
 
 from mjroll import config, forking, sim, speeds, units
-from mjroll.executor import map_jobs
+from mjroll.executor import TAKEOFF_CPU, map_jobs
 from mjroll.layout import history_wheels
 from mjroll.optimize_report import (  # noqa: F401 - the outputs, re-exported
     _summary_run, DEFAULT_SCENARIOS, OBJECTIVES, OptimizeError, parse_speed_range,
@@ -605,7 +605,7 @@ def optimize_liftoff_speed(base_scenario, speeds, *, workers=None, progress=True
                   f"({time.perf_counter() - t0:.0f} s)", file=sys.stderr, flush=True)
 
     details = map_jobs(_optimal_cdp_job, jobs, workers=workers, progress=show,
-                       **(run_options or {}))
+                       job_cpu_s=8 * TAKEOFF_CPU, **(run_options or {}))
     keys = ("liftoff_speed", "optimal_cdp_height", "cto_distance", "status", "regime",
             "min_wheel_height", "min_wheel_height_wheel", "bracket", "neighbours_longer",
             "cto_spread_fraction", "notes", "n_runs")

@@ -14,7 +14,7 @@ import numpy as np
 
 from mjroll import executor, forking, speeds as speeds_, units
 from mjroll.runway_required import (
-    _chunks, _load, _workers, category_a_scenario, decision_boundary, DENSE_SPACING, fly_failure,
+    FAILURE_POINT_CPU, _chunks, _load, _workers, category_a_scenario, decision_boundary, DENSE_SPACING, fly_failure,
     point_from_result, required_runway, RunwayError, SPACING, SUCCESS_OUTCOMES,
 )
 
@@ -153,7 +153,8 @@ def optimal_cdp_for_runway(base, liftoff_speed, *, toss=None, lo=MIN_CDP, hi=300
     out = {"liftoff_speed": v, "toss": toss, "optimal_cdp_height": None, "rto_distance": None,
            "cto_distance": None, "required_runway": None, "balanced": False, "limited_by": None,
            "status": "failed", "heights": [], "grid": None, "notes": []}
-    n_workers = _workers(workers, map_jobs)
+    # a batch of heights is 2-6 of them, each a critical pair (~10 failure points flown)
+    n_workers = _workers(workers, map_jobs, 4, 10 * FAILURE_POINT_CPU)
     cache = {}
     local = []   # the ground roll shared by the heights flown here (CdpForks), built once
 
@@ -362,6 +363,10 @@ def scenario_toss(base, liftoff_speed=45.0 * KT) -> float:
     return speeds_.scenario_toss(_as_continued(category_a_scenario(_load(base))))
 
 
+SPEED_CPU = 15.0
+"""[s] CPU of one liftoff speed's CDP search (about 8-12 required runways, each ~1.5 s)."""
+
+
 def optimize_runway(base, speeds, *, workers=None, toss=None, include_toss=False,
                     progress=None, run_options=None, **kwargs) -> dict:
     """:func:`optimal_cdp_for_runway` for each liftoff speed and the liftoff speed with the
@@ -419,7 +424,7 @@ def optimize_runway(base, speeds, *, workers=None, toss=None, include_toss=False
     if toss_added:
         speeds = sorted(speeds + [toss])
     options = dict(run_options or {})
-    pool = workers if workers is not None else executor.default_workers()
+    pool = workers if workers is not None else executor.pool_size(len(speeds), SPEED_CPU)
     if options.get("scheduler") is None and 1 < pool and len(speeds) < pool:
         # fewer speeds than workers: one speed at a time, its heights spread over the pool
         kwargs = dict(kwargs, toss=toss, map_jobs=None, workers=pool)

@@ -157,16 +157,17 @@ def fly_failures_with(forks, scenario, failures) -> list:
     return out
 
 
-def _workers(workers, map_jobs):
-    """How many processes the failure points are spread over."""
-    import os
+FAILURE_POINT_CPU = 0.06
+"""[s] CPU of one failure point flown here from the shared all-engines forks (``runway``:
+4.4 s for 82 points, README "Speed")."""
 
+
+def _workers(workers, map_jobs, n_jobs=1, job_cpu_s=None):
+    """How many processes ``n_jobs`` jobs of about ``job_cpu_s`` CPU seconds are spread over:
+    ``workers`` if given, else :func:`mjroll.executor.pool_size` (only as many as pay)."""
     if workers is not None:
         return max(1, int(workers))
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # pragma: no cover - not Linux
-        return os.cpu_count() or 1
+    return executor.pool_size(n_jobs, job_cpu_s)
 
 
 def _chunks(items, n):
@@ -186,7 +187,8 @@ def required_runway(base, overrides=(), *, workers=None, spacing=SPACING,
     overrides : sequence of str
         ``--set`` style overrides applied to a scenario file.
     workers : int, optional
-        Processes for the failure points (default all cores).
+        Processes for the failure points (default :func:`mjroll.executor.pool_size`: one
+        unless the points' work pays for the workers' start-up).
     map_jobs : callable, optional
         ``map_jobs(func, jobs, workers=..., progress=...)`` returning the results in job
         order (default :func:`mjroll.executor.map_jobs`).
@@ -228,14 +230,14 @@ def required_runway(base, overrides=(), *, workers=None, spacing=SPACING,
             roles[round(t, 6)] = role
             times = sorted({round(x, 6) for x in times} | {round(t, 6)})
     failures = [("time", t) for t in times] + [("cdp", None)]
-    n_workers = _workers(workers, map_jobs)
+    n_workers = _workers(workers, map_jobs, len(failures), FAILURE_POINT_CPU)
     if n_workers <= 1:
         points = fly_failures_with(forks, scenario, failures)
     else:
         if map_jobs is None:
             map_jobs = executor.map_jobs
         chunks = _chunks(failures, 2 * n_workers)
-        flown = map_jobs(fly_failures, [(scenario, c) for c in chunks], workers=workers,
+        flown = map_jobs(fly_failures, [(scenario, c) for c in chunks], workers=n_workers,
                          progress=progress)
         by_key = {}
         for chunk, pts in zip(chunks, flown):

@@ -672,7 +672,7 @@ def run_sweep(spec_path, *, workers: int | None = None, scheduler: str | None = 
     try:
         return executor.run_jobs(_point_job, jobs, workers=workers, scheduler=scheduler,
                                  on_result=callback, results=results, progress=progress,
-                                 label="sweep", unit="points")
+                                 label="sweep", unit="points", job_cpu_s=executor.TAKEOFF_CPU)
     except executor.ResultsFileError as err:
         raise SweepError(err.path, err.where, err.what) from None
     except executor.ExecutorError as err:

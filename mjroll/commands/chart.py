@@ -138,7 +138,7 @@ def command(args) -> int:
                 raise ChartError(f"{out_dir / JSONL_FILE}: exists; use --resume to continue "
                                  f"that chart, or another --out")
         prov = outputs.provenance(None, overrides=spec.fixed, scenario_file=spec.scenario_path)
-        t0, costs = time.perf_counter(), []
+        t0, costs, c0 = time.perf_counter(), [], executor.tree_cpu_time()
         try:
             results = run_chart(spec, workers=args.workers, scheduler=args.scheduler,
                                 out_dir=out_dir, resume=args.resume,
@@ -148,9 +148,11 @@ def command(args) -> int:
                 print(f"mjroll chart: interrupted; the finished conditions are in "
                       f"{out_dir / JSONL_FILE}: rerun with --resume", file=sys.stderr)
             raise
+        # every process of this command: this one and the workers of its pools or of the
+        # Dask cluster (what each reported: mjroll.executor.tree_cpu_time)
+        cpu = executor.tree_cpu_time() - c0
         doc = chart_document(spec, results, prov, wall_time=time.perf_counter() - t0,
-                             cpu_time=sum(c["cpu_s"] for c in costs) if costs else None,
-                             flown=len(costs))
+                             cpu_time=cpu if costs else None, flown=len(costs))
         paths = write_outputs(out_dir, doc) if out_dir is not None else None
     except (*_errors(), executor.WorkerError) as err:
         hint = "; the finished conditions are kept: rerun with --resume" if out_dir else ""
