@@ -17,6 +17,10 @@ import sys
 import time
 
 
+SMOKE_HELP = ("a run of a few seconds with the smallest sizes, the same code paths (the CI "
+              "smoke test, tests/scenarios/test_benchmarks.py); its figures mean nothing")
+
+
 def load_average() -> str:
     """The 1-, 5- and 15-minute load averages, and the core count, as one short string."""
     try:

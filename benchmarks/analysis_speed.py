@@ -29,7 +29,7 @@ import sys
 import tempfile
 import time
 
-from _benchutil import load_average, machine_line
+from _benchutil import SMOKE_HELP, load_average, machine_line
 
 COMMANDS = {
     "optimize": ["optimize", "--liftoff-speeds-kt", "30:75:5", "--json", "--quiet"],
@@ -92,7 +92,10 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--only", default=",".join(COMMANDS))
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = ap.parse_args()
+    if args.smoke:
+        args.runs, args.only = 1, "runway"
     names = [n for n in args.only.split(",") if n]
     print("analysis_speed:", machine_line())
     print(f"  {load_average()} (before)")

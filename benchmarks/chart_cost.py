@@ -22,9 +22,11 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _benchutil import load_average  # noqa: E402
+from _benchutil import SMOKE_HELP, load_average  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
+SMOKE_SET = ["search.liftoff_speeds_kt=[20,25,30]", "search.cdp_scan_ft=[15,35,70]",
+             "search.spacing_s=2", "search.lowest_cto=false", "search.include_toss=false"]
 
 
 def main() -> int:
@@ -37,10 +39,15 @@ def main() -> int:
     ap.add_argument("--cold", action="store_true", help="no warm start along the weight")
     ap.add_argument("--warm", action="store_true", help="warm start along the weight")
     ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = ap.parse_args()
+    cli = None
+    if args.smoke:   # one light condition, a coarse search
+        cli = {"weights_lb": [16500], "altitudes_ft": [0]}
+        args.set = list(args.set) + SMOKE_SET
     items = list(args.set) + (["search.warm_start=false"] if args.cold else []) + (
         ["search.warm_start=true"] if args.warm else [])
-    spec = chart.build_spec(chart.load_spec(args.spec), set_items=items)
+    spec = chart.build_spec(chart.load_spec(args.spec), cli=cli, set_items=items)
     print(f"chart_cost: {args.spec}, {len(spec.conditions)} conditions, {args.workers} workers"
           f"{', warm start along weight' if spec.search.warm_start else ', cold (no warm start)'}")
     print(f"  before: {load_average()}")

@@ -46,11 +46,17 @@ def _bare_step_cost(scenario, airborne: bool, n: int = 5000) -> float:
     return (time.thread_time() - t0) / n
 
 
+from _benchutil import SMOKE_HELP  # noqa: E402
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--timestep-s", type=float, default=None, help="default: the scenario's")
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = ap.parse_args()
+    if args.smoke:
+        args.runs = 1
     overrides = [f"simulation.timestep_s={args.timestep_s}"] if args.timestep_s else []
     scenario = load_scenario(builtin_scenario_path("paper_fig5"), overrides=overrides)
     load0 = os.getloadavg()

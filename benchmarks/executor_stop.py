@@ -60,11 +60,17 @@ def one(script: Path, workers: int, how: str) -> float:
     return elapsed
 
 
+from _benchutil import SMOKE_HELP  # noqa: E402
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = parser.parse_args()
+    if args.smoke:
+        args.repeat = 1
     with tempfile.TemporaryDirectory() as folder:
         script = Path(folder) / "sleepers.py"
         script.write_text(SCRIPT)

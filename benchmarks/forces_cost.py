@@ -81,11 +81,17 @@ def _time(fn, n, repeat):
     return best / n * 1e6
 
 
+from _benchutil import SMOKE_HELP  # noqa: E402
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("-n", type=int, default=20000)
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = ap.parse_args()
+    if args.smoke:
+        args.repeat, args.n = 1, 200
     n, rep = args.n, args.repeat
 
     scenario = load_scenario(builtin_scenario_path("paper_fig5"))

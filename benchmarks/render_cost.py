@@ -70,6 +70,9 @@ def measure(history, summary, vehicle, times, width, height, options, constants)
             setattr(render, k, v)
 
 
+from _benchutil import SMOKE_HELP  # noqa: E402
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=60)
@@ -77,7 +80,10 @@ def main() -> int:
     ap.add_argument("--width", type=int, default=640)
     ap.add_argument("--height", type=int, default=360)
     ap.add_argument("--encode", action="store_true", help="also time a whole H.264 video")
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = ap.parse_args()
+    if args.smoke:
+        args.frames, args.repeat, args.width, args.height = 3, 1, 160, 90
 
     print(f"load average before: {os.getloadavg()[0]:.1f}", flush=True)
     scenario = config.load_scenario(config.builtin_scenario_path("paper_fig5"))

@@ -42,7 +42,7 @@ from mjroll.phases import phases_update
 from mjroll.history import record_row
 from mjroll.gear_kernel import post_step, pre_step
 
-from _benchutil import load_average, machine_line
+from _benchutil import SMOKE_HELP, load_average, machine_line
 
 
 @njit
@@ -76,10 +76,10 @@ def _t_observe(n, obs, t, x0, y0, observe_rest):
 
 
 @njit
-def _t_phases_checks(n, plan, ps, obs, cmd, ck, cs, t, rec0, rec4):
+def _t_phases_checks(n, plan, ps, obs, cmd, ck, cs, t, rec0, rec4, landing_peak):
     for _ in range(n):
         phases_update(plan, ps, obs, cmd)
-        loop.checks(ck, cs, plan, ps, obs, cmd, t, True, False, rec0, rec4)
+        loop.checks(ck, cs, plan, ps, obs, cmd, t, True, False, rec0, rec4, landing_peak)
 
 
 @njit
@@ -161,9 +161,10 @@ def items_at(scenario, t_pause, calls):
             _t_pilot, n_total, li[loop.LI_PILOT], gp, gs, obs, cmd, ctl)
         gs[:] = gs0
     plan0, ps0, ck0, cs0 = plan.copy(), ps.copy(), ck.copy(), cs.copy()
-    _t_phases_checks(1, plan, ps, obs, cmd, ck, cs, t, sensordata, touch)
+    peak = rs.landing_peak.copy()
+    _t_phases_checks(1, plan, ps, obs, cmd, ck, cs, t, sensordata, touch, peak)
     out["phase logic and Category A checks"] = _cpu(_t_phases_checks, n_total, plan, ps, obs,
-                                                    cmd, ck, cs, t, sensordata, touch)
+                                                    cmd, ck, cs, t, sensordata, touch, peak)
     plan[:], ps[:], ck[:], cs[:] = plan0, ps0, ck0, cs0
     every = int(li[loop.LI_EVERY])
     out[f"history row (every {every} steps)"] = _cpu(
@@ -178,7 +179,10 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--calls", type=int, default=20000)
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = ap.parse_args()
+    if args.smoke:
+        args.runs, args.calls = 1, 200
     print(machine_line())
     print("load average before:", load_average())
     scenario = load_scenario(builtin_scenario_path("paper_fig5"), overrides=args.set)
@@ -193,14 +197,17 @@ def main():
         res = s.result()
         steps = s.steps
         dt = s.vehicle.timestep
-        simulated = float(res.summary.get("time", s.time))
+        # what was stepped, not the takeoff's own clock at its end point
+        simulated = steps * dt
+        takeoff_time = float(res.summary.get("time", s.time))
     per_step_total = 1e6 * statistics.median(totals) / steps
     setup = statistics.median(setups)
     per_step_loop = 1e6 * (statistics.median(totals) - setup) / steps
     states = [items_at(scenario, 20.0, args.calls), items_at(scenario, 50.0, args.calls)]
     items = {k: statistics.median([st[k] for st in states]) for k in states[0]}
-    print(f"\npaper_fig5: {steps} steps of {dt * 1e3:g} ms "
-          f"({simulated:.1f} s simulated), {args.runs} runs, CPU time")
+    print(f"\npaper_fig5: {steps} steps of {dt * 1e3:g} ms ({simulated:.1f} s stepped; "
+          f"the takeoff's end point is at {takeoff_time:.1f} s), {args.runs} runs, "
+          f"CPU time")
     print(f"  whole run (Simulation + advance): {statistics.median(totals):.3f} s CPU, "
           f"{simulated / statistics.median(totals):.0f}x real time")
     print(f"  loop only: {simulated / (statistics.median(totals) - setup):.0f}x real time\n")

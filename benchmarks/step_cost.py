@@ -59,11 +59,17 @@ def braked_step_cost(stop_time: float = 3.5) -> tuple[float, float, float]:
     return full, bare, vehicle.timestep
 
 
+from _benchutil import SMOKE_HELP  # noqa: E402
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per measurement")
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = parser.parse_args()
+    if args.smoke:
+        args.seconds, args.repeat = 1.0, 1
     cases = {
         "parked": config.load_scenario(
             config.builtin_scenario_path("parked"), overrides=[f"stop.max_time_s={args.seconds}"]

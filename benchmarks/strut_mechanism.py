@@ -96,17 +96,26 @@ def held_drop(sink_rate, dt, integrator, duration=1.5):
 
 
 def main() -> None:
+    import argparse
+
+    from _benchutil import SMOKE_HELP
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
+    smoke = ap.parse_args().smoke
+    steps = (0.004,) if smoke else (0.001, 0.002, 0.004, 0.008)
+    integrators = ("Euler",) if smoke else ("Euler", "RK4")
     sink = 10 * units.FT
-    ref = hinge_drop(sink, 0.000125, "RK4")
+    ref = hinge_drop(sink, 0.001 if smoke else 0.000125, "RK4")
     print(f"reference (hinge, RK4 0.125 ms), 10-ft/s drop, lift 2/3 W: peak tyre loads "
           f"{ref[0][0] / 1e3:.2f} / {ref[0][2] / 1e3:.2f} kN (main/tail), strokes "
           f"{ref[1][0] * 1e3:.1f} / {ref[1][2] * 1e3:.1f} mm\n")
     print("difference from the reference [%]: tyre load main/tail, stroke main/tail")
-    print(f"  {'integrator':<10} {'mechanism':<9}" + "".join(f"{f'{dt * 1e3:g} ms':>28}" for dt in (0.001, 0.002, 0.004, 0.008)))
-    for integrator in ("Euler", "RK4"):
+    print(f"  {'integrator':<10} {'mechanism':<9}" + "".join(f"{f'{dt * 1e3:g} ms':>28}" for dt in steps))
+    for integrator in integrators:
         for name, fn in (("held", held_drop), ("hinge", hinge_drop)):
             cells = []
-            for dt in (0.001, 0.002, 0.004, 0.008):
+            for dt in steps:
                 r = fn(sink, dt, integrator)
                 if r is None:
                     cells.append(f"{'unstable':>28}")
@@ -116,11 +125,11 @@ def main() -> None:
                 cells.append(f"{e_load[0]:+6.1f}/{e_load[1]:+6.1f} {e_stroke[0]:+6.1f}/{e_stroke[1]:+6.1f}")
             print(f"  {integrator:<10} {name:<9}" + "".join(f"{c:>28}" for c in cells))
     print("\nstable drops (sink rate at contact, ft/s; lift 2/3 W):")
-    rates = (6, 10, 14, 18, 22)
+    rates = (10,) if smoke else (6, 10, 14, 18, 22)
     print(f"  {'integrator':<10} {'mechanism':<9} {'dt':>6}  " + " ".join(f"{r:>4}" for r in rates))
-    for integrator in ("Euler", "RK4"):
+    for integrator in integrators:
         for name, fn in (("held", held_drop), ("hinge", hinge_drop)):
-            for dt in (0.004, 0.006, 0.008):
+            for dt in (0.004,) if smoke else (0.004, 0.006, 0.008):
                 ok = ["  ok" if fn(r * units.FT, dt, integrator) is not None else " DIV" for r in rates]
                 print(f"  {integrator:<10} {name:<9} {dt * 1e3:4g}ms  " + " ".join(ok))
 

@@ -200,13 +200,19 @@ def category_a_study(steps, integrators):
         print()
 
 
+from _benchutil import SMOKE_HELP  # noqa: E402
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--part", choices=("takeoff", "gear", "category_a", "all"), default="all")
     ap.add_argument("--steps-ms", default="8,4,2,1")
     ap.add_argument("--takeoff-integrators", default="RK4")
     ap.add_argument("--gear-integrators", default="Euler,RK4")
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = ap.parse_args()
+    if args.smoke:
+        args.part, args.steps_ms, args.gear_integrators = "gear", "4", "Euler"
     steps = [float(s) * 1e-3 for s in args.steps_ms.split(",")]
     if args.part in ("takeoff", "all"):
         for integrator in args.takeoff_integrators.split(","):

@@ -25,7 +25,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from _benchutil import load_average, median_spread, run_child  # noqa: E402
+from _benchutil import SMOKE_HELP, load_average, median_spread, run_child  # noqa: E402
 
 HEAVY = ("numba", "mujoco")
 
@@ -47,7 +47,10 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=5, help="processes per command (default 5)")
     ap.add_argument("--scenario", default="paper_fig5", help="scenario for validate")
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = ap.parse_args()
+    if args.smoke:
+        args.runs = 1
     env = dict(os.environ)
     env.setdefault("MUJOCO_GL", "egl")
     py = sys.executable

@@ -316,12 +316,15 @@ def main() -> None:
     from collections import defaultdict
     from pathlib import Path
 
-    from _benchutil import load_average, median_spread, run_child
+    from _benchutil import SMOKE_HELP, load_average, median_spread, run_child
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5, help="processes of each kind (median)")
     ap.add_argument("--skip-importtime", action="store_true")
+    ap.add_argument("--smoke", action="store_true", help=SMOKE_HELP)
     args = ap.parse_args()
+    if args.smoke:
+        args.runs, args.skip_importtime = 1, True
     py = sys.executable
     script = str(Path(__file__).resolve())
     console = Path(py).parent / "mjroll"
