@@ -91,7 +91,14 @@ def main(argv=None) -> int:
             from mjroll.kernel_warm import ensure_ready
 
             ensure_ready()  # a compile, if one is due, announced here and done once
-        code = args.func(args)
+        if getattr(args, "scheduler", None):   # --scheduler local[:N]: a LocalCluster here
+            from mjroll.executor import dask_cluster
+
+            with dask_cluster(args.scheduler) as address:
+                args.scheduler = address
+                code = args.func(args)
+        else:
+            code = args.func(args)
         sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's exit
         return code
     except BrokenPipeError:  # stdout closed early (| head): the files are complete

@@ -408,12 +408,18 @@ def _solve_inflow(ct0, ct1, lamc, mu2, d, m_cb, guess, kappa=1.0):
     if f0 < 0.0:
         lo = y0
         hi = y0 + 1.01 * math.sqrt(0.5 * ct0) + 1e-9
-        fh, dh, kh = _inflow_residual(hi, ct0, ct1, lamc, mu2, d, m_cb, kappa)
-        while fh <= 0.0 and n_iter < 60:  # only if ct1 > 0, which should not happen
-            lo = hi
-            hi = 2.0 * hi + 1e-6
+        if ct1 > 0.0:
+            # only then can f(hi) be <= 0 (thrust growing with the inflow, which should not
+            # happen). With ct1 <= 0, K_G <= 1 (d >= 0) and x >= 0 the numerator is at most
+            # ct0 and lamc + hi >= 1.01 sqrt(ct0/2), so g(hi) < sqrt(ct0/2) / 1.01 <= hi and
+            # f(hi) > 0: the evaluation, one of about six per solve, changed nothing (the
+            # same iterates bit for bit)
             fh, dh, kh = _inflow_residual(hi, ct0, ct1, lamc, mu2, d, m_cb, kappa)
-            n_iter += 1
+            while fh <= 0.0 and n_iter < 60:
+                lo = hi
+                hi = 2.0 * hi + 1e-6
+                fh, dh, kh = _inflow_residual(hi, ct0, ct1, lamc, mu2, d, m_cb, kappa)
+                n_iter += 1
     else:
         lo = 0.0
         hi = y0

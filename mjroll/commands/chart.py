@@ -40,10 +40,11 @@ def _add_run_options(p):
                         "setting: search.liftoff_speeds_kt=[40,45,50], search.lowest_cto=false, ...")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--workers", type=int, metavar="N",
-                   help="worker processes (default: all cores; 1 runs in-process)")
+                   help="worker processes (default: as many as pay, up to the free cores; 1 runs in-process)")
     p.add_argument("--scheduler", metavar="ADDR",
-                   help="a Dask scheduler address instead of --workers "
-                        "(pip install 'mjroll[cluster]')")
+                   help="a Dask scheduler address instead of --workers (tcp://host:8786), or "
+                        "'local' / 'local:N' for a LocalCluster here (pip install "
+                        "'mjroll[cluster]')")
     p.add_argument("--progress", action="store_true",
                    help="show the progress line on stderr even when it is not a terminal")
     p.add_argument("--quiet", action="store_true", help="no progress line")

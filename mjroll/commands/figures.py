@@ -17,7 +17,7 @@ def register(subparsers) -> argparse.ArgumentParser:
                    help="continued-takeoff scenario file or built-in name (default: paper_fig5)")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.add_argument("--workers", type=int, metavar="N",
-                   help="worker processes (default: all cores; 1 runs in-process)")
+                   help="worker processes (default: as many as pay, up to the free cores; 1 runs in-process)")
     p.add_argument("--format", default="png", metavar="png|pdf|svg",
                    help="file format of the figures (default png)")
     p.add_argument("--optimize-json", metavar="FILE",

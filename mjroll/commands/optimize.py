@@ -47,9 +47,10 @@ def register(subparsers) -> argparse.ArgumentParser:
                    help=f"continue an interrupted run: skip the speeds already in "
                         f"DIR/{POINTS_FILE} (needs --out)")
     p.add_argument("--workers", type=int, metavar="N",
-                   help="worker processes (default: all cores; 1 runs in-process)")
+                   help="worker processes (default: as many as pay, up to the free cores; 1 runs in-process)")
     p.add_argument("--scheduler", metavar="ADDR",
-                   help="a Dask scheduler address to run the speeds on instead of --workers")
+                   help="a Dask scheduler address to run the speeds on instead of --workers "
+                        "(tcp://host:8786), or 'local' / 'local:N' for a LocalCluster here")
     p.add_argument("--grid-only", action="store_true",
                    help="fly only the speeds given: do not add TOSS when they span it")
     g = p.add_argument_group("runway objective search (coarser is faster)")

@@ -28,8 +28,9 @@ def register(subparsers):
     p.add_argument("--out", metavar="DIR",
                    help=f"write DIR/{RESULT_FILE} and the exposure figure DIR/{FIGURE_FILE}")
     p.add_argument("--workers", type=int, metavar="N",
-                   help="worker processes (default: all cores; 1 runs in-process)")
-    p.add_argument("--scheduler", metavar="ADDR", help="a Dask scheduler address instead")
+                   help="worker processes (default: as many as pay, up to the free cores; 1 runs in-process)")
+    p.add_argument("--scheduler", metavar="ADDR", help="a Dask scheduler address instead (tcp://host:8786), or 'local' / "
+                        "'local:N' for a LocalCluster here")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(func=command)

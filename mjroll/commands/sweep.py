@@ -18,9 +18,10 @@ def register(subparsers) -> argparse.ArgumentParser:
                     "cluster; each finished point is appended to the results file at once.")
     p.add_argument("spec", metavar="SPEC.yaml", help="sweep spec file")
     p.add_argument("--workers", type=int, metavar="N",
-                   help="local worker processes (default: all cores; 1 runs in-process)")
+                   help="local worker processes (default: as many as pay, up to the free cores; 1 runs in-process)")
     p.add_argument("--scheduler", metavar="ADDRESS",
-                   help=f"run on a Dask cluster, e.g. tcp://host:8786 ({CLUSTER_HINT})")
+                   help=f"run on a Dask cluster, e.g. tcp://host:8786, or 'local' / 'local:N' "
+                        f"for a LocalCluster here ({CLUSTER_HINT})")
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted sweep: skip the points already in the results")
     p.add_argument("--quiet", action="store_true", help="no progress display")

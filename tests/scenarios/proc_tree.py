@@ -1,4 +1,5 @@
-"""Process-tree helpers for the tests that kill mjroll (Linux /proc; psutil is not needed)."""
+"""Process-tree helpers for the tests that kill mjroll and those that count its CPU (Linux
+/proc; psutil is not needed)."""
 
 import os
 import time
@@ -47,3 +48,25 @@ def wait_for(predicate, timeout, step=0.05):
         if value or time.monotonic() > end:
             return value
         time.sleep(step)
+
+
+def session_cpu(proc, period=0.05):
+    """Brute force: poll /proc for every process of ``proc``'s session (start it with
+    ``start_new_session=True``: the command, its forkserver, pool or Dask workers and
+    theirs) until ``proc`` ends; ``(cpu, n)``: the sum of each one's last utime + stime [s]
+    (each may lose its last ``period``) and how many processes were seen."""
+    tick = os.sysconf("SC_CLK_TCK")
+    seen = {}
+    while proc.poll() is None:
+        for entry in os.listdir("/proc"):
+            if not entry.isdigit():
+                continue
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[3]) == proc.pid:        # the session id (field 6 of stat)
+                seen[entry] = (int(fields[11]) + int(fields[12])) / tick
+        time.sleep(period)
+    return sum(seen.values()), len(seen)

@@ -36,6 +36,9 @@ from pathlib import Path
 import pytest
 
 from mjroll import chart, chart_run, cli
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from proc_tree import session_cpu  # noqa: E402
 from mjroll.units import FT, KT
 
 REPO = Path(__file__).resolve().parents[2]
@@ -520,32 +523,11 @@ def test_killed_chart_resumed_loses_nothing(flown, tmp_path):
         assert c == fixture_rows[(c["gross_weight_lb"], c["pressure_altitude_ft"])]
 
 
-def _session_cpu(proc, period=0.05):
-    """Brute force: poll /proc for every process of ``proc``'s session (the command, its
-    forkserver, pool workers and theirs) until ``proc`` ends; the sum of each one's last
-    utime + stime [s] (each may lose its last ``period``)."""
-    tick = os.sysconf("SC_CLK_TCK")
-    seen = {}
-    while proc.poll() is None:
-        for entry in os.listdir("/proc"):
-            if not entry.isdigit():
-                continue
-            try:
-                with open(f"/proc/{entry}/stat") as f:
-                    fields = f.read().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[3]) == proc.pid:        # session id (field 6 of stat)
-                seen[entry] = (int(fields[11]) + int(fields[12])) / tick
-        time.sleep(period)
-    return sum(seen.values()), len(seen)
-
-
 def test_cpu_time_counts_every_process(tmp_path):
     """chart.json's cpu_time_s is the CPU of the command's every process: one condition on 2
     workers flies its liftoff speeds on a pool whose workers do most of the flying (the
     figure used to count only the main process: 2.6 s where 23.1 s was used). The reference
-    is brute force: /proc polled for every process of the command's session; what it adds to
+    is brute force: /proc polled for every process of the command's session (proc_tree); what it adds to
     cpu_time_s is the command's own start-up and the writing of the figures and the page."""
     spec_path = _write_spec(tmp_path, weights=WEIGHTS[:1], altitudes=ALTITUDES[:1])
     out = tmp_path / "out"
@@ -554,7 +536,7 @@ def test_cpu_time_counts_every_process(tmp_path):
                              str(out), "--workers", "2", "--quiet"], env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             start_new_session=True)
-    total, n_proc = _session_cpu(proc)
+    total, n_proc = session_cpu(proc)
     assert proc.returncode == 0, proc.stderr.read()
     doc = json.loads((out / "chart.json").read_text())
     assert doc["conditions_flown"] == 1 and n_proc >= 3   # the command, a forkserver, workers

@@ -39,3 +39,21 @@ def test_the_default_uses_the_free_cores(monkeypatch):
     monkeypatch.setattr(executor.os, "getloadavg", lambda: (3.0, 3.0, 3.0))
     monkeypatch.setattr(executor, "default_workers", lambda: 2)
     assert executor.pool_size(12, 20.0) == 1   # the other core is busy: no pool
+
+
+@pytest.mark.parametrize("text, want", [("local:3", 3), ("LOCAL:1", 1), ("tcp://h:8786", None),
+                                        (None, None)])
+def test_a_local_scheduler_names_its_workers(text, want):
+    assert executor.local_workers(text) == want
+
+
+def test_local_alone_takes_the_free_cores(monkeypatch):
+    monkeypatch.setattr(executor, "free_cores", lambda: 5)
+    assert executor.local_workers("local") == 5
+
+
+@pytest.mark.parametrize("text", ["local:0", "local:x", "local:", "local:-2"])
+def test_a_bad_local_scheduler_is_one_error(text):
+    with pytest.raises(executor.ExecutorError) as err:
+        executor.local_workers(text)
+    assert str(err.value).startswith("--scheduler: ") and "local:N" in str(err.value)
