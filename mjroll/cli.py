@@ -92,7 +92,7 @@ def main(argv=None) -> int:
 
             ensure_ready()  # a compile, if one is due, announced here and done once
         if getattr(args, "scheduler", None):   # --scheduler local[:N]: a LocalCluster here
-            from mjroll.executor import dask_cluster
+            from mjroll.dask_local import dask_cluster
 
             with dask_cluster(args.scheduler) as address:
                 args.scheduler = address

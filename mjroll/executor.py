@@ -73,6 +73,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
+from mjroll.workers import (  # noqa: F401 - default_workers, pool_size ... are executor's names too
+    TAKEOFF_CPU, WORKER_STARTUP_CPU, accounted, add_reported, default_workers, free_cores,
+    pool_size, tree_cpu_time,
+)
+
 from mjroll.errors import InputDataError
 
 __all__ = [
@@ -84,8 +89,6 @@ __all__ = [
     "WorkerError",
     "map_jobs",
     "default_workers",
-    "dask_cluster",
-    "local_workers",
     "free_cores",
     "pool_size",
     "tree_cpu_time",
@@ -428,88 +431,6 @@ class Progress:
 # --------------------------------------------------------------------------------------------
 
 
-def default_workers() -> int:
-    """The cores this process may run on (its CPU affinity), at least 1."""
-    count = getattr(os, "process_cpu_count", None)
-    if count is not None:
-        return max(1, count() or 1)
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except (AttributeError, OSError):
-        return max(1, os.cpu_count() or 1)
-
-
-WORKER_STARTUP_CPU = 2.0
-"""[s] CPU a fresh pool worker spends before its first job: the interpreter, numpy, MuJoCo and
-numba imported, the kernels loaded, the model compiled, the trims of its condition (about 2 s
-measured by ``benchmarks/analysis_speed.py``: ``runway`` with 2 workers used 79 % more CPU
-than with one, for no wall time)."""
-
-TAKEOFF_CPU = 0.45
-"""[s] CPU of one whole takeoff in a warm process (paper_fig5: 0.38-0.41 s, ``benchmarks/
-cto_speed.py``), the unit the callers' job costs are written in."""
-
-POOL_OVERHEAD = 0.15
-"""The most the workers' start-up may add to the work, as a fraction of it, for the default
-pool to take more than one worker."""
-
-
-def free_cores() -> int:
-    """The cores this process may use that the machine's load leaves free (at least 1): the
-    affinity count less the 1-minute load average beyond this process's own runnable one."""
-    cores = default_workers()
-    try:
-        load = os.getloadavg()[0]
-    except (AttributeError, OSError):  # pragma: no cover - not on this platform
-        return cores
-    busy = max(0.0, load - 1.0)
-    return max(1, min(cores, int(cores - busy + 0.5)))
-
-
-def pool_size(n_jobs: int, job_cpu_s: float | None = None, cores: int | None = None) -> int:
-    """The default number of worker processes for ``n_jobs`` jobs of about ``job_cpu_s`` CPU
-    seconds each: no more than the free cores (:func:`free_cores`, or ``cores``) and the jobs,
-    and only as many as pay: ``n`` workers cost ``n`` x :data:`WORKER_STARTUP_CPU` more than
-    running here, allowed up to :data:`POOL_OVERHEAD` of the work. ``job_cpu_s`` None (the
-    cost unknown): the free cores, at most one per job."""
-    n = max(1, min(free_cores() if cores is None else cores, int(n_jobs)))
-    if job_cpu_s is None:
-        return n
-    work = max(0.0, float(job_cpu_s)) * n_jobs
-    while n > 1 and n * WORKER_STARTUP_CPU > POOL_OVERHEAD * work:
-        n -= 1
-    return n
-
-
-_ACCOUNT = {"workers": 0.0}
-"""CPU seconds the workers of this process's pools and Dask tasks reported (their start-up
-and every job, nested pools included): :func:`tree_cpu_time`."""
-
-_REPORTED = {"cpu": 0.0}
-"""In a worker: how much of its own :func:`tree_cpu_time` it has reported so far."""
-
-
-def tree_cpu_time() -> float:
-    """CPU seconds (user + system) of this process, of its children that have ended and been
-    waited for, and of every worker its pools and Dask tasks ran on (what they reported:
-    pool workers are the forkserver's children, not this process's, so the kernel's account
-    of this process never holds them)."""
-    import resource
-
-    own = resource.getrusage(resource.RUSAGE_SELF)
-    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime + _ACCOUNT["workers"]
-
-
-def _accounted(func, job):
-    """A job as a worker runs it: ``(value, cpu)``, ``cpu`` the worker's CPU since its last
-    report (its start-up on its first job; nested pools included)."""
-    value = func(job)
-    now = tree_cpu_time()
-    cpu, _REPORTED["cpu"] = now - _REPORTED["cpu"], now
-    return value, cpu
-
-
 EXIT_ORPHANED = 70
 """Exit status of a pool worker whose main process died."""
 
@@ -590,7 +511,7 @@ def _run_pool(func, jobs, todo, emit, workers, keys):
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
                                initializer=_worker_init, initargs=(lifeline_r,))
     try:
-        futures = {pool.submit(_accounted, func, jobs[i]): i for i in todo}
+        futures = {pool.submit(accounted, func, jobs[i]): i for i in todo}
         for future in as_completed(futures):
             i = futures[future]
             try:
@@ -598,7 +519,7 @@ def _run_pool(func, jobs, todo, emit, workers, keys):
             except BrokenProcessPool as err:
                 raise WorkerError(f"{_job_name(i, keys)} could not be run: a worker process "
                                   f"died ({_one_line(err)})") from err
-            _ACCOUNT["workers"] += cpu
+            add_reported(cpu)
             emit(i, value)
     except BaseException:
         _stop_workers(pool)
@@ -607,72 +528,6 @@ def _run_pool(func, jobs, todo, emit, workers, keys):
         pool.shutdown(wait=True, cancel_futures=True)
         lifeline_w.close()
         lifeline_r.close()
-
-
-LOCAL_SCHEDULER = "local"
-"""``--scheduler local`` (or ``local:N``): a Dask LocalCluster on this machine (:func:`dask_cluster`)."""
-
-DASK_WORKER_CONFIG = {
-    "distributed.worker.profile.enabled": False,    # the statistical profiler samples every
-    "distributed.worker.profile.interval": "1h",    # thread's stack every 10 ms by default
-}
-"""Dask settings mjroll's LocalCluster workers get (the nannies pass them on); for workers of
-a cluster started elsewhere, the same as environment variables
-(``DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False``): README, "Dask"."""
-
-
-def local_workers(scheduler) -> int | None:
-    """The worker count of a ``local`` / ``local:N`` scheduler (``local``: the free cores),
-    None for an address."""
-    if not isinstance(scheduler, str):
-        return None
-    text = scheduler.strip().lower()
-    if text == LOCAL_SCHEDULER:
-        return free_cores()
-    if text.startswith(LOCAL_SCHEDULER + ":"):
-        count = text.split(":", 1)[1]
-        if not count.isdigit() or int(count) < 1:
-            raise ExecutorError("--scheduler", f"{scheduler!r}: 'local:N' needs a whole number "
-                                f"of workers of at least 1 (or 'local', or a scheduler "
-                                f"address such as tcp://host:8786)")
-        return int(count)
-    return None
-
-
-class dask_cluster:
-    """``with dask_cluster(scheduler) as address``: for ``local``/``local:N`` a Dask
-    LocalCluster of that many single-threaded worker processes (profiler off, no dashboard,
-    quiet logs) for the duration, and its address; any other value is passed through."""
-
-    def __init__(self, scheduler):
-        self.scheduler = scheduler
-        self.cluster = None
-
-    def __enter__(self):
-        n = local_workers(self.scheduler)
-        if n is None:
-            return self.scheduler
-        try:
-            import dask
-            import distributed
-        except ImportError:
-            raise ExecutorError("--scheduler", f"a local Dask cluster needs dask.distributed, "
-                                f"which is not installed: {CLUSTER_HINT}") from None
-        import logging
-
-        with dask.config.set(DASK_WORKER_CONFIG):
-            self.cluster = distributed.LocalCluster(
-                n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                silence_logs=logging.ERROR)
-        return self.cluster.scheduler_address
-
-    def __exit__(self, *exc):
-        if self.cluster is not None:
-            try:
-                self.cluster.close()
-            except Exception:  # pragma: no cover - best effort on the way out
-                pass
-        return False
 
 
 def _dask_client(address: str):
@@ -699,7 +554,7 @@ def _run_dask(func, jobs, todo, emit, distributed, client, keys):
     infrastructure += (CancelledError, OSError)
     futures = []
     try:
-        futures = [client.submit(_accounted, func, jobs[i], pure=False) for i in todo]
+        futures = [client.submit(accounted, func, jobs[i], pure=False) for i in todo]
         owner = {f.key: i for f, i in zip(futures, todo)}
         for future in distributed.as_completed(futures):
             i = owner[future.key]
@@ -708,7 +563,7 @@ def _run_dask(func, jobs, todo, emit, distributed, client, keys):
             except infrastructure as err:
                 raise WorkerError(f"{_job_name(i, keys)} could not be run on the cluster: "
                                   f"{type(err).__name__}: {_one_line(err)}") from err
-            _ACCOUNT["workers"] += cpu
+            add_reported(cpu)
             emit(i, value)
     finally:
         if futures:

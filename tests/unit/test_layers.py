@@ -33,7 +33,7 @@ LAYERS = {
     # the takeoff: the loop and the simulation (and the forks of a simulation)
     "loop": 7, "procedures": 7, "sim": 7, "forking": 7,
     # the analyses and reports: they only call the simulation
-    "executor": 8, "sweep": 8, "figures": 8,
+    "executor": 8, "workers": 8, "dask_local": 8, "sweep": 8, "figures": 8,
     "runway": 8, "runway_required": 8, "runway_cdp": 8, "optimize": 8, "optimize_report": 8,
     "ground_roll_bound": 8, "recognition": 8,
     "kernel_warm": 8,  # flies a takeoff to compile the kernels (install, first use)
