@@ -50,7 +50,8 @@ def timed(cmd, env=None, cwd=None):
 
 def runs(mjroll, home, out):
     env = dict(os.environ, HOME=str(home), MUJOCO_GL="egl")
-    env.pop("NUMBA_CACHE_DIR", None)
+    for name in ("NUMBA_CACHE_DIR", "PYTHONPATH", "MJROLL_CACHE_DIR"):   # the installed package,
+        env.pop(name, None)                                               # nothing of ours
     rows = []
     for k in (1, 2):
         cpu, wall, text = timed([str(mjroll), "run", "--quiet", "--out", str(out / f"r{k}")],

@@ -44,6 +44,8 @@ def warm() -> None:
 def ensure_ready(stream=None) -> float:
     """Compile the kernels here, with a notice, unless the cache already holds them; returns
     the CPU seconds spent (0 when ready)."""
+    import mjroll._jit  # noqa: F401 - imports numba and installs the cache's locator
+
     if kernel_cache.ready():
         return 0.0
     stream = sys.stderr if stream is None else stream

@@ -128,3 +128,15 @@ def test_the_compile_is_announced_once(tmp_path, monkeypatch, capsys):
     stream = io.StringIO()
     assert mjroll.kernel_warm.ensure_ready(stream) == 0.0
     assert calls == [1] and stream.getvalue() == ""
+
+
+def test_a_fresh_process_announces_the_compile(tmp_path):
+    """ensure_ready in a new process, before anything imported numba, sees an empty cache
+    (it once took "numba not loaded yet" for "nothing to announce" and compiled silently)."""
+    env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_CACHE_DIR", "MJROLL_NO_JIT")}
+    env.update(HOME=str(tmp_path), **{kernel_cache.BUILD_ENV: str(tmp_path / "empty")})
+    code = ("import sys, mjroll.kernel_warm as kw; kw.warm = lambda: None; "
+            "kw.ensure_ready(sys.stdout); kw.ensure_ready(sys.stdout)")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                         text=True, check=True).stdout
+    assert out.count("compiling the flight kernels") == 1, out
