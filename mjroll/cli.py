@@ -76,7 +76,8 @@ NO_KERNEL_COMMANDS = frozenset({"validate", "scenarios", "plot"})
 
 def main(argv=None) -> int:
     _cap_blas_threads()  # before build_parser: the subcommand modules import numpy
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser(argv)   # only the asked command's module is imported
     args = parser.parse_args(argv)
     from mjroll.errors import InputDataError
     from mjroll.outputs import OutputError

@@ -27,6 +27,8 @@ from __future__ import annotations
 
 import argparse
 
+from mjroll.commands._help import COMMANDS, module_of
+
 __all__ = ["build_parser", "COMMAND_MODULES"]
 
 COMMAND_MODULES = ("run", "trim", "plot", "sweep", "render", "optimize", "figures", "runway",
@@ -34,8 +36,21 @@ COMMAND_MODULES = ("run", "trim", "plot", "sweep", "render", "optimize", "figure
 """The modules of :mod:`mjroll.commands`, in the order ``mjroll --help`` lists them."""
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The ``mjroll`` parser: global options and every command's sub-parser."""
+def _asked(argv) -> str | None:
+    """The command ``argv`` names (its first word that is not an option), if it is one."""
+    for word in argv:
+        if not word.startswith("-"):
+            return word if module_of(word) is not None else None
+    return None
+
+
+def build_parser(argv=None) -> argparse.ArgumentParser:
+    """The ``mjroll`` parser: global options and every command's sub-parser.
+
+    With ``argv`` (what :func:`mjroll.cli.main` parses), only the module of the command asked
+    for is imported and registers its full parsers; every other command gets a stub with its
+    one-line help (:data:`mjroll.commands._help.COMMANDS`), enough for ``mjroll --help`` and
+    for argparse's "invalid choice". Without ``argv``, every command in full."""
     import importlib
 
     import mjroll
@@ -50,6 +65,12 @@ def build_parser() -> argparse.ArgumentParser:
                         help="allow a scenario's pilot.controller to name a 'module:Class' "
                              "to import and run (code named in a data file; off by default)")
     sub = parser.add_subparsers(dest="command", required=True)
+    wanted = None if argv is None else module_of(_asked(argv) or "")
     for name in COMMAND_MODULES:
-        importlib.import_module(f"mjroll.commands.{name}").register(sub)
+        if argv is None or name == wanted:
+            importlib.import_module(f"mjroll.commands.{name}").register(sub)
+        else:
+            for command, (module, help_line) in COMMANDS.items():
+                if module == name:
+                    sub.add_parser(command, help=help_line)
     return parser

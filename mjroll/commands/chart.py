@@ -10,6 +10,7 @@ import sys
 import time
 
 from mjroll.chart_spec import CSV_FILE, DEFAULT_STEP_LB, HTML_FILE, JSON_FILE, JSONL_FILE
+from mjroll.commands._help import command_help
 from mjroll.commands._common import command_error
 
 __all__ = ["register", "register_chart", "register_max_weight", "command", "max_weight_command", "max_weight_spec"]
@@ -59,8 +60,7 @@ def register(subparsers) -> None:
 def register_chart(subparsers) -> argparse.ArgumentParser:
     """Add ``mjroll chart`` to ``parser.add_subparsers()``; returns its sub-parser."""
     p = subparsers.add_parser(
-        "chart", help="flight-manual chart: required runway, V_LO and CDP over weight, "
-                      "altitude, temperature and wind",
+        "chart", help=command_help("chart"),
         description="For every condition (gross weight x pressure altitude x temperature x "
                     "wind) of a Category A scenario: TOSS, V_MIN, V_Y, the ratings, the liftoff "
                     "speed and CDP with the shortest required runway (engine failure at every "
@@ -177,7 +177,7 @@ def command(args) -> int:
 def register_max_weight(subparsers) -> argparse.ArgumentParser:
     """Add ``mjroll max-weight`` to ``parser.add_subparsers()``; returns its sub-parser."""
     p = subparsers.add_parser(
-        "max-weight", help="the heaviest gross weight whose required runway fits a runway",
+        "max-weight", help=command_help("max-weight"),
         description="Bisection on the gross weight between the vehicle's limits (or "
                     "--min-weight-lb/--max-weight-lb) to --step-lb: the heaviest weight whose "
                     "required runway (status ok, engine failure at every point) fits the "

@@ -5,12 +5,14 @@ from __future__ import annotations
 import argparse
 import sys
 
+from mjroll.commands._help import command_help
+
 __all__ = ['register', 'command']
 
 
 def register(subparsers) -> argparse.ArgumentParser:
     """Add ``mjroll figures`` to ``parser.add_subparsers()``; returns its sub-parser."""
-    p = subparsers.add_parser("figures", help="write the paper's Figs. 6-9 (PNG, PDF or SVG)",
+    p = subparsers.add_parser("figures", help=command_help("figures"),
                               description="Fly the runs of the paper's Figs. 6-8 and the "
                                           "Fig. 9 optimisation (30-75 kt) and plot them.")
     p.add_argument("scenario", nargs="?", metavar="SCENARIO",

@@ -9,6 +9,7 @@ import json
 import math
 import sys
 
+from mjroll.commands._help import command_help
 from mjroll.commands._common import command_error
 from mjroll.units import FT
 
@@ -20,7 +21,7 @@ def register(subparsers) -> argparse.ArgumentParser:
     from mjroll.optimize_report import POINTS_FILE, RUNWAY_FIGURE, SUMMARY_FILE
 
     p = subparsers.add_parser(
-        "optimize", help="optimal CDP height per liftoff speed and the optimal liftoff speed",
+        "optimize", help=command_help("optimize"),
         description="For each liftoff speed the optimal CDP height, then the best liftoff "
                     "speed. --objective cto (the paper's, default): below TOSS the CDP whose "
                     "path is tangent to 35 ft, at/above TOSS the CDP at 35 ft, and the "

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from mjroll.commands._help import command_help
 from mjroll.commands._common import InputError
 
 __all__ = ["register", "cmd_plot"]
@@ -12,7 +13,7 @@ __all__ = ["register", "cmd_plot"]
 
 def register(sub) -> None:
     """Add ``plot`` to ``parser.add_subparsers()``."""
-    p = sub.add_parser("plot", help="draw a run's time histories (the paper's Fig. 5 layout)")
+    p = sub.add_parser("plot", help=command_help("plot"))
     p.add_argument("run_dir", metavar="RUN_DIR", help="folder written by mjroll run --out")
     p.add_argument("--out", metavar="FILE.png",
                    help="plot file: .png, .pdf or .svg (default: RUN_DIR/takeoff.png)")

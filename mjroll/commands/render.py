@@ -6,6 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from mjroll.commands._help import command_help
+
 __all__ = ['register', 'command']
 
 
@@ -24,7 +26,7 @@ def register(subparsers) -> argparse.ArgumentParser:
     """
     from mjroll.render import DEFAULT_CAMERA, DEFAULT_HOLD, DEFAULT_SCENARIO
 
-    p = subparsers.add_parser("render", help="run a scenario and render it to an MP4 video")
+    p = subparsers.add_parser("render", help=command_help("render"))
     p.add_argument("scenario", nargs="?",
                    help=f"scenario file or built-in name (default: {DEFAULT_SCENARIO})")
     p.add_argument("--set", action="append", metavar="KEY=VALUE",

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from mjroll.commands._help import command_help
 from mjroll.commands._common import (
     DEFAULT_NOTE, DEFAULT_SCENARIO, EXIT_FAILED_OUTCOME, _print_json, _resolve_scenario,
     print_table,
@@ -31,7 +32,7 @@ TAKEOFF_KEYS = (
 
 def register(sub) -> None:
     """Add ``run``, ``validate`` and ``scenarios`` to ``parser.add_subparsers()``."""
-    p = sub.add_parser("run", help="run a scenario and write summary.json and history.csv")
+    p = sub.add_parser("run", help=command_help("run"))
     p.add_argument("scenario", nargs="?", help=f"scenario file or built-in name (default: {DEFAULT_SCENARIO})")
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a scenario key, e.g. --set procedure.tow_speed_kt=5 (repeatable)")
@@ -41,13 +42,13 @@ def register(sub) -> None:
     p.add_argument("--strict", action="store_true", help=f"exit {EXIT_FAILED_OUTCOME} unless the outcome is success")
     p.set_defaults(func=cmd_run)
 
-    p = sub.add_parser("validate", help="check a scenario file")
+    p = sub.add_parser("validate", help=command_help("validate"))
     p.add_argument("scenario")
     p.add_argument("--set", action="append", metavar="KEY=VALUE")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_validate)
 
-    p = sub.add_parser("scenarios", help="list the built-in scenarios")
+    p = sub.add_parser("scenarios", help=command_help("scenarios"))
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_scenarios)
 

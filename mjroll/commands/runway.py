@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import math
 
+from mjroll.commands._help import command_help
+
 __all__ = ['register', 'command']
 
 
@@ -13,7 +15,7 @@ def register(subparsers):
     from mjroll.runway_required import FIGURE_FILE, RESULT_FILE, SPACING
 
     p = subparsers.add_parser(
-        "runway", help="required runway: an engine failure at every point of the takeoff",
+        "runway", help=command_help("runway"),
         description="Fly the engine failure at a grid of points along the all-engines path "
                     "(every second from brake release to past the CDP, densely just before it): "
                     "recognised before the CDP the takeoff is rejected and the aircraft braked "

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from mjroll.commands._help import command_help
+
 __all__ = ['register', 'command']
 
 
@@ -13,7 +15,7 @@ def register(subparsers) -> argparse.ArgumentParser:
     from mjroll.executor import CLUSTER_HINT
 
     p = subparsers.add_parser(
-        "sweep", help="run a scenario over a grid of overrides (results as JSON lines)",
+        "sweep", help=command_help("sweep"),
         description="Run a sweep spec (scenario + grid of overrides) on all cores or a Dask "
                     "cluster; each finished point is appended to the results file at once.")
     p.add_argument("spec", metavar="SPEC.yaml", help="sweep spec file")

@@ -3,6 +3,7 @@ and atmosphere."""
 
 from __future__ import annotations
 
+from mjroll.commands._help import command_help
 from mjroll.commands._common import (
     EXIT_FAILED_OUTCOME, InputError, _add_condition_args, _check_range, _print_json,
     _trim_provenance, _trimmer, _conditions, _vehicle, print_table,
@@ -13,7 +14,7 @@ __all__ = ["register", "cmd_trim", "cmd_speeds", "cmd_power_curve"]
 
 def register(sub) -> None:
     """Add ``trim``, ``speeds`` and ``power-curve`` to ``parser.add_subparsers()``."""
-    p = sub.add_parser("trim", help="steady trim: controls, attitude and torque")
+    p = sub.add_parser("trim", help=command_help("trim"))
     _add_condition_args(p)
     p.add_argument("--speed-kt", type=float, required=True,
                    help="true airspeed [kt], 0 to the vehicle's limits.speed_kt.max")
@@ -22,11 +23,11 @@ def register(sub) -> None:
                    help="wheel height above the runway [ft] (default: out of ground effect)")
     p.set_defaults(func=cmd_trim)
 
-    p = sub.add_parser("speeds", help="V_MIN, TOSS, V_Y and the level-flight power curve")
+    p = sub.add_parser("speeds", help=command_help("speeds"))
     _add_condition_args(p)
     p.set_defaults(func=cmd_speeds)
 
-    p = sub.add_parser("power-curve", help="torque required against airspeed (plot and/or JSON)")
+    p = sub.add_parser("power-curve", help=command_help("power-curve"))
     _add_condition_args(p)
     p.add_argument("--out", metavar="FILE.png",
                    help="plot file: .png, .pdf or .svg (needed unless --json)")
