@@ -247,7 +247,7 @@ def test_cli_optimize_json_two_speeds_and_the_toss_between():
 def test_toss_added_only_when_the_speeds_span_it(monkeypatch, speeds_kt, include, flown_kt):
     flown = []
 
-    def fake_map_jobs(func, jobs, workers=None, progress=None):
+    def fake_map_jobs(func, jobs, workers=None, progress=None, **options):
         flown.extend(v / KT for _base, v, _kw in jobs)
         return [{"liftoff_speed": v, "optimal_cdp_height": 35 * FT, "cto_distance": 1000.0,
                  "status": "ok", "regime": "below_toss" if v < 61 * KT else "at_or_above_toss"}
