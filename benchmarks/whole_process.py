@@ -113,13 +113,13 @@ def probe(out_json: str, run_argv: list, cached_trim: str | None, marginal: bool
 
     orig_build_parser = cli.build_parser
 
-    def build_parser():
+    def build_parser(argv=None):
         if marginal:
             import_run_modules()
         t = now()
-        parser = orig_build_parser()
-        record("build the parser (argparse, subcommand modules: sweep, render, figures, "
-               "optimize, runway)", t)
+        parser = orig_build_parser(argv)
+        record("build the parser (argparse, the asked command's module; the others' one-line "
+               "help)", t)
         if not marginal:
             import_run_modules()
         return parser
@@ -251,8 +251,8 @@ def probe(out_json: str, run_argv: list, cached_trim: str | None, marginal: bool
     # main() binds args.func from the parser's set_defaults(func=cmd_run): rebind there
     orig_build2 = cli.build_parser
 
-    def build_parser2():
-        parser = orig_build2()
+    def build_parser2(argv=None):
+        parser = orig_build2(argv)
         for action in parser._subparsers._group_actions:
             for name, sub in action.choices.items():
                 if name == "run":
