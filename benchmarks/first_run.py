@@ -19,33 +19,27 @@ from __future__ import annotations
 
 import argparse
 import os
-import resource
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent
 sys.path.insert(0, str(HERE))
-from _benchutil import SMOKE_HELP, load_average, machine_line  # noqa: E402
+from _benchutil import SMOKE_HELP, load_average, machine_line, run_child  # noqa: E402
 
 NOTICE = "compiling the flight kernels"
 
 
 def timed(cmd, env=None, cwd=None):
     """(CPU s of the child and its descendants that ended, wall s, stdout + stderr)."""
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t0 = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=cwd)
-    wall = time.perf_counter() - t0
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if proc.returncode != 0:
-        raise SystemExit(f"first_run: {' '.join(map(str, cmd))} failed:\n"
-                         f"{(proc.stdout + proc.stderr)[-3000:]}")
-    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
-    return cpu, wall, proc.stdout + proc.stderr
+    try:
+        wall, cpu, done = run_child([str(c) for c in cmd], env=env, cwd=cwd,
+                                    stdout=subprocess.PIPE)
+    except RuntimeError as err:
+        raise SystemExit(f"first_run: {err}") from None
+    return cpu, wall, done.stdout + done.stderr
 
 
 def runs(mjroll, home, out):

@@ -26,9 +26,9 @@ __all__ = ["run_chart", "weight_limits_lb", "max_weight"]
 
 FT, LB = units.FT, units.LB
 
-CONDITION_CPU = 20.0
-"""[s] CPU of one chart condition with the default search (the must-show chart: 16,089
-takeoffs, about 40 s each of 12 conditions on 2 workers)."""
+CONDITION_CPU = 47.0
+"""[s] CPU of one chart condition with the default search: the must-show chart, 564.6 s for
+its 12 conditions on a 2-worker pool (``benchmarks/dask_cost.py``)."""
 
 
 def _condition_job(args):

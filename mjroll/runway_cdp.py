@@ -154,7 +154,7 @@ def optimal_cdp_for_runway(base, liftoff_speed, *, toss=None, lo=MIN_CDP, hi=300
            "cto_distance": None, "required_runway": None, "balanced": False, "limited_by": None,
            "status": "failed", "heights": [], "grid": None, "notes": []}
     # a batch of heights is 2-6 of them, each a critical pair (~10 failure points flown)
-    n_workers = _workers(workers, map_jobs, 4, 10 * FAILURE_POINT_CPU)
+    n_workers = _workers(workers, 4, 10 * FAILURE_POINT_CPU)
     cache = {}
     local = []   # the ground roll shared by the heights flown here (CdpForks), built once
 
@@ -364,7 +364,8 @@ def scenario_toss(base, liftoff_speed=45.0 * KT) -> float:
 
 
 SPEED_CPU = 15.0
-"""[s] CPU of one liftoff speed's CDP search (about 8-12 required runways, each ~1.5 s)."""
+"""[s] CPU of one liftoff speed's CDP search: an estimate (8-12 required runways, each about
+1.5 s; ``runway`` at one CDP measured 5.3 s with its decision boundary, ``analysis_speed.py``)."""
 
 
 def optimize_runway(base, speeds, *, workers=None, toss=None, include_toss=False,

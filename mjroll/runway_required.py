@@ -162,7 +162,7 @@ FAILURE_POINT_CPU = 0.06
 4.4 s for 82 points, README "Speed")."""
 
 
-def _workers(workers, map_jobs, n_jobs=1, job_cpu_s=None):
+def _workers(workers, n_jobs=1, job_cpu_s=None):
     """How many processes ``n_jobs`` jobs of about ``job_cpu_s`` CPU seconds are spread over:
     ``workers`` if given, else :func:`mjroll.executor.pool_size` (only as many as pay)."""
     if workers is not None:
@@ -230,7 +230,7 @@ def required_runway(base, overrides=(), *, workers=None, spacing=SPACING,
             roles[round(t, 6)] = role
             times = sorted({round(x, 6) for x in times} | {round(t, 6)})
     failures = [("time", t) for t in times] + [("cdp", None)]
-    n_workers = _workers(workers, map_jobs, len(failures), FAILURE_POINT_CPU)
+    n_workers = _workers(workers, len(failures), FAILURE_POINT_CPU)
     if n_workers <= 1:
         points = fly_failures_with(forks, scenario, failures)
     else:
